@@ -1,0 +1,24 @@
+#pragma once
+
+#include "engine/annotator/annotator.h"
+#include "engine/annotator/descriptor.h"
+
+namespace sherlock {
+
+/// Surface normals of the organized cloud from the cross product of central differences over
+/// image neighbours `window` pixels away, skipping neighbours across a depth discontinuity.
+/// Cost is linear in the pixel count with no search structure (a few ms on VGA).
+/// Inputs: view cloud. Outputs: view normals (camera frame, towards the camera).
+/// Thread-safety: Process() is reentrant.
+class OrganizedNormalsAnnotator final : public Annotator {
+ public:
+  static const AnnotatorDescriptor& Descriptor();
+  explicit OrganizedNormalsAnnotator(const ParameterMap& params);
+  Status Process(Cas& cas, const RunContext& context) override;
+
+ private:
+  int window_;
+  double max_depth_jump_ratio_;
+};
+
+}  // namespace sherlock

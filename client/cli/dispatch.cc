@@ -1,0 +1,54 @@
+#include "client/cli/dispatch.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+namespace sherlock::cli {
+
+const std::vector<HelperCommand>& HelperCommands() {
+  static const std::vector<HelperCommand> commands{
+      {"pipeline", "run a pipeline in-process on a frame and print per-annotator times"},
+      {"annotators", "list the registered annotators and their descriptors (offline)"},
+  };
+  return commands;
+}
+
+std::optional<std::string> FindHelper(const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string file = "sherlock-" + name;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = self.parent_path() / file;
+    if (::access(beside.c_str(), X_OK) == 0) return beside.string();
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream dirs(path);
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+      const fs::path candidate = fs::path(dir) / file;
+      if (!dir.empty() && ::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    }
+  }
+  return std::nullopt;
+}
+
+int ExecHelper(const std::string& path, const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string argv0 = "sherlock-" + args.at(0);
+  argv.push_back(argv0.data());
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  for (auto& a : rest) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(path.c_str(), argv.data());
+  std::fprintf(stderr, "sherlock: cannot run '%s': %s\n", path.c_str(), std::strerror(errno));
+  return 126;
+}
+
+}  // namespace sherlock::cli

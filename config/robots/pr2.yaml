@@ -1,0 +1,3 @@
+name: pr2
+# A PR2-like robot: a Kinect in the head gives registered depth and colour.
+capabilities: [depth, color]

@@ -1,0 +1,110 @@
+#pragma once
+
+// The built-in annotation types of the common analysis structure. Their names are the ones the
+// knowledge base and the query language use. Frames: "_C" is the camera frame, "_W" the world.
+
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/cas/annotation.h"
+
+namespace sherlock {
+
+/// Semantic colour: the share of each colour word among the hypothesis's pixels.
+struct SemanticColor final : AnnotationOf<SemanticColor> {
+  static constexpr std::string_view kTypeName = "SemanticColor";
+  std::string color;                     // the dominant word
+  std::map<std::string, double> shares;  // word -> share in [0, 1], summing to 1
+  FieldList Fields() const override { return {{"color", color}, {"shares", shares}}; }
+};
+
+/// A normalised colour histogram for matching (bins over hue, saturation and value).
+struct ColorHistogram final : AnnotationOf<ColorHistogram> {
+  static constexpr std::string_view kTypeName = "ColorHistogram";
+  std::vector<double> bins;  // sums to 1
+  FieldList Fields() const override { return {{"bins", bins}}; }
+};
+
+/// Semantic shape: box, round or flat (the paper's domain); refinements such as cylinder are
+/// kinds of these in the knowledge base.
+struct Shape final : AnnotationOf<Shape> {
+  static constexpr std::string_view kTypeName = "Shape";
+  std::string shape;
+  std::map<std::string, double> scores;  // shape word -> fit score in [0, 1]
+  FieldList Fields() const override { return {{"shape", shape}, {"scores", scores}}; }
+};
+
+/// 3D geometry: oriented bounding box in the camera frame, and in the world frame when known.
+struct Geometry final : AnnotationOf<Geometry> {
+  static constexpr std::string_view kTypeName = "Geometry";
+  Eigen::Vector3d center_C = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation_C = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  // full box size along its own axes
+  double volume_m3 = 0.0;
+  double height_above_support_m = 0.0;
+  FieldList Fields() const override {
+    return {{"center", std::vector<double>{center_C.x(), center_C.y(), center_C.z()}},
+            {"orientation", std::vector<double>{orientation_C.x(), orientation_C.y(),
+                                                orientation_C.z(), orientation_C.w()}},
+            {"extent", std::vector<double>{extent_m.x(), extent_m.y(), extent_m.z()}},
+            {"volume", volume_m3},
+            {"height", height_above_support_m}};
+  }
+};
+
+/// Semantic size class: small, medium or big (thresholds documented by the annotator).
+struct SemanticSize final : AnnotationOf<SemanticSize> {
+  static constexpr std::string_view kTypeName = "SemanticSize";
+  std::string size;
+  FieldList Fields() const override { return {{"size", size}}; }
+};
+
+/// 6-DoF pose of the object: in the camera frame, and in the world frame when the camera pose is
+/// known.
+struct Pose final : AnnotationOf<Pose> {
+  static constexpr std::string_view kTypeName = "Pose";
+  Eigen::Isometry3d X_CO = Eigen::Isometry3d::Identity();
+  bool has_world = false;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  FieldList Fields() const override;
+};
+
+/// A class label from a classifier or recogniser.
+struct Classification final : AnnotationOf<Classification> {
+  static constexpr std::string_view kTypeName = "Classification";
+  std::string class_name;
+  FieldList Fields() const override { return {{"class", class_name}}; }
+};
+
+/// Where the object is relative to the semantic map: the region it is on or in.
+struct Location final : AnnotationOf<Location> {
+  static constexpr std::string_view kTypeName = "Location";
+  std::string region;    // e.g. "counter_top"
+  std::string category;  // e.g. "table-top"
+  std::string relation;  // "on" or "in"
+  FieldList Fields() const override {
+    return {{"region", region}, {"category", category}, {"relation", relation}};
+  }
+};
+
+/// A named detection by a task-specific expert (a handle, an opening, a transparent object).
+struct Detection final : AnnotationOf<Detection> {
+  static constexpr std::string_view kTypeName = "Detection";
+  std::string name;
+  FieldList Fields() const override { return {{"name", name}}; }
+};
+
+/// The 3D cluster a hypothesis came from: point count, centroid and the support it stands on.
+struct Cluster final : AnnotationOf<Cluster> {
+  static constexpr std::string_view kTypeName = "Cluster";
+  Eigen::Vector3d centroid_C = Eigen::Vector3d::Zero();
+  int support_index = -1;  // index into the "planes" view, -1 if none
+  FieldList Fields() const override {
+    return {{"centroid", std::vector<double>{centroid_C.x(), centroid_C.y(), centroid_C.z()}},
+            {"support", static_cast<double>(support_index)}};
+  }
+};
+
+}  // namespace sherlock

@@ -1,0 +1,173 @@
+#include "engine/pipeline/executor.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+namespace sherlock {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Shared between the calling thread (which schedules and watches deadlines) and the workers.
+struct RunState {
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<int> waiting_on;  // unfinished dependencies per step
+  std::vector<std::vector<int>> dependents;
+  std::vector<std::optional<Clock::time_point>> running_deadline;  // set while running
+  std::vector<std::unique_ptr<std::stop_source>> stops;
+  std::vector<bool> told_to_stop;
+  int finished = 0;
+  int in_flight = 0;
+  std::vector<int> ready;  // steps whose dependencies are done, not yet started
+};
+
+Status RunOne(const PipelineStep& step, Cas& cas, const RunContext& context) {
+  try {
+    return step.annotator->Process(cas, context);
+  } catch (const std::exception& e) {
+    return Internal("annotator '" + step.descriptor->name + "' threw: " + e.what());
+  } catch (...) {
+    return Internal("annotator '" + step.descriptor->name + "' threw a non-standard exception");
+  }
+}
+
+}  // namespace
+
+bool FrameReport::ok() const { return FirstError().ok(); }
+
+Status FrameReport::FirstError() const {
+  for (const auto& s : steps) {
+    if (!s.status.ok()) return s.status;
+  }
+  return Status::Ok();
+}
+
+Executor::Executor(int threads) : pool_(threads < 1 ? 1 : threads) {}
+
+FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOptions& options) {
+  const Clock::time_point frame_start = Clock::now();
+  const auto& steps = pipeline.steps();
+  const int n = static_cast<int>(steps.size());
+  FrameReport report;
+  report.steps.resize(n);
+  auto state = std::make_shared<RunState>();
+  state->waiting_on.resize(n);
+  state->dependents.resize(n);
+  state->running_deadline.resize(n);
+  state->told_to_stop.resize(n, false);
+  for (int i = 0; i < n; ++i) {
+    report.steps[i].annotator = steps[i].descriptor->name;
+    state->stops.push_back(std::make_unique<std::stop_source>());
+    if (!options.parallel) {
+      // Sequential: each step waits for the one before it.
+      state->waiting_on[i] = i > 0 ? 1 : 0;
+      if (i > 0) state->dependents[i - 1].push_back(i);
+    } else {
+      state->waiting_on[i] = static_cast<int>(steps[i].depends_on.size());
+      for (int d : steps[i].depends_on) state->dependents[d].push_back(i);
+    }
+    if (state->waiting_on[i] == 0) state->ready.push_back(i);
+  }
+
+  std::unique_lock lock(state->mu);
+  auto start_ready = [&]() {
+    // Called with the lock held. Starts every ready step, in pipeline order.
+    while (!state->ready.empty()) {
+      std::vector<int> batch = std::move(state->ready);
+      state->ready.clear();
+      std::sort(batch.begin(), batch.end());
+      for (int i : batch) {
+        StepReport& r = report.steps[i];
+        const bool late = Clock::now() >= options.frame_deadline;
+        if (late || options.stop.stop_requested()) {
+          r.status = late ? DeadlineExceeded("annotator '" + r.annotator +
+                                             "' not run: the frame's deadline had passed")
+                          : Cancelled("annotator '" + r.annotator + "' not run: stopped");
+          ++state->finished;
+          for (int d : state->dependents[i]) {
+            if (--state->waiting_on[d] == 0) state->ready.push_back(d);
+          }
+          continue;
+        }
+        Clock::time_point deadline = options.frame_deadline;
+        if (options.step_timeout.count() > 0) {
+          deadline = std::min(deadline, Clock::now() + options.step_timeout);
+        }
+        state->running_deadline[i] = deadline;
+        ++state->in_flight;
+        RunContext context{deadline, state->stops[i]->get_token()};
+        pool_.Submit([state, i, context, &steps, &cas, &report]() {
+          const Clock::time_point start = Clock::now();
+          Status status = RunOne(steps[i], cas, context);
+          const double ms = MsSince(start);
+          std::lock_guard worker_lock(state->mu);
+          StepReport& done = report.steps[i];
+          done.ran = true;
+          done.duration_ms = ms;
+          if (state->told_to_stop[i] && status.ok()) {
+            status = DeadlineExceeded("annotator '" + done.annotator +
+                                      "' passed its deadline and was told to stop");
+          }
+          done.status = std::move(status);
+          state->running_deadline[i].reset();
+          --state->in_flight;
+          ++state->finished;
+          for (int d : state->dependents[i]) {
+            if (--state->waiting_on[d] == 0) state->ready.push_back(d);
+          }
+          state->cv.notify_all();
+        });
+      }
+    }
+  };
+
+  start_ready();
+  while (state->finished < n) {
+    // Watch deadlines of running steps while waiting for them.
+    Clock::time_point next = Clock::time_point::max();
+    for (int i = 0; i < n; ++i) {
+      if (state->running_deadline[i] && !state->told_to_stop[i]) {
+        next = std::min(next, *state->running_deadline[i]);
+      }
+    }
+    const Clock::time_point poll = Clock::now() + std::chrono::milliseconds(20);
+    state->cv.wait_until(lock, std::min(next, poll));
+    const Clock::time_point now = Clock::now();
+    for (int i = 0; i < n; ++i) {
+      if (state->running_deadline[i] && !state->told_to_stop[i] &&
+          (now >= *state->running_deadline[i] || options.stop.stop_requested())) {
+        state->told_to_stop[i] = true;
+        state->stops[i]->request_stop();
+      }
+    }
+    start_ready();
+  }
+  // Every step has finished; no worker touches `report` or `cas` any more.
+  report.total_ms = MsSince(frame_start);
+  return report;
+}
+
+std::string FormatTimings(const FrameReport& report) {
+  std::string out;
+  char line[256];
+  for (const auto& s : report.steps) {
+    std::snprintf(line, sizeof(line), "  %-32s %9.3f ms  %s\n", s.annotator.c_str(), s.duration_ms,
+                  s.status.ok() ? "ok" : s.status.ToString().c_str());
+    out += line;
+  }
+  std::snprintf(line, sizeof(line), "  %-32s %9.3f ms\n", "total", report.total_ms);
+  out += line;
+  return out;
+}
+
+}  // namespace sherlock

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <chrono>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "engine/pipeline/pipeline.h"
+#include "engine/pipeline/thread_pool.h"
+
+namespace sherlock {
+
+/// What happened to one annotator on one frame.
+struct StepReport {
+  std::string annotator;
+  double duration_ms = 0.0;
+  Status status;
+  bool ran = false;  // false when it was skipped (frame deadline passed, or stopped)
+};
+
+/// What happened to one frame: a report per step, in pipeline order.
+struct FrameReport {
+  std::vector<StepReport> steps;
+  double total_ms = 0.0;
+  bool ok() const;
+  /// The first failing step's status, or ok.
+  Status FirstError() const;
+};
+
+struct ExecutionOptions {
+  /// The whole frame must be done by then; steps not yet started are skipped. Default: none.
+  std::chrono::steady_clock::time_point frame_deadline = std::chrono::steady_clock::time_point::max();
+  /// Budget of each annotator; past it the annotator is told to stop. Default: 0, no budget.
+  std::chrono::milliseconds step_timeout{0};
+  /// Run independent annotators at the same time. Default: true.
+  bool parallel = true;
+  /// Stops the frame from outside (daemon shutdown): running steps are told to stop.
+  std::stop_token stop;
+};
+
+/// Runs pipelines on Cas objects with a shared worker pool.
+/// Thread-safety: Run() may be called from several threads at once, on distinct Cas objects.
+/// An annotator that throws becomes a Status naming it; the frame keeps every other annotator's
+/// results. This is the engine's one catch of exceptions.
+class Executor {
+ public:
+  /// REQUIRES: threads >= 1. Default: two workers, so that two independent annotators can overlap.
+  explicit Executor(int threads = 2);
+
+  FrameReport Run(const Pipeline& pipeline, Cas& cas, const ExecutionOptions& options = {});
+
+ private:
+  ThreadPool pool_;
+};
+
+/// "name 1.23 ms ok" lines, one per step.
+std::string FormatTimings(const FrameReport& report);
+
+}  // namespace sherlock

@@ -1,0 +1,51 @@
+#include "kb/robot/robot_description.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace sherlock {
+
+const std::set<std::string>& KnownCapabilities() {
+  static const std::set<std::string> known{"depth", "color"};
+  return known;
+}
+
+Result<RobotDescription> ParseRobotDescription(const std::string& yaml_text,
+                                               const std::string& source) {
+  YAML::Node root;
+  try {  // yaml-cpp reports syntax errors only by throwing
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return InvalidArgument(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap() || !root["name"] || !root["name"].IsScalar()) {
+    return InvalidArgument(source + ": a robot description needs a 'name'");
+  }
+  RobotDescription robot;
+  robot.name = root["name"].Scalar();
+  const YAML::Node caps = root["capabilities"];
+  if (!caps || !caps.IsSequence()) {
+    return InvalidArgument(source + ": 'capabilities' must be a list (e.g. [depth, color])");
+  }
+  for (const auto& c : caps) {
+    if (!c.IsScalar() || KnownCapabilities().count(c.Scalar()) == 0) {
+      return InvalidArgument(source + ":" + std::to_string(c.Mark().line + 1) +
+                             ": unknown capability '" + (c.IsScalar() ? c.Scalar() : "?") +
+                             "' (known: depth, color)");
+    }
+    robot.capabilities.insert(c.Scalar());
+  }
+  return robot;
+}
+
+Result<RobotDescription> LoadRobotDescription(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return NotFound("cannot open robot description '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseRobotDescription(text.str(), path);
+}
+
+}  // namespace sherlock

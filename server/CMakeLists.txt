@@ -1,0 +1,22 @@
+# server/: sherlockd, and the offline helper executables of the CLI (sherlock-<name>), which link
+# the engine in-process without a daemon.
+set(SHERLOCK_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config" CACHE PATH "Default config folder")
+set(SHERLOCK_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Sample data")
+
+file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc)
+sherlock_library(server SOURCES ${server_sources})
+target_link_libraries(sherlock_server PUBLIC sherlock::engine sherlock::annotators sherlock::kb)
+target_compile_definitions(sherlock_server PRIVATE
+  SHERLOCK_CONFIG_DIR="${SHERLOCK_CONFIG_DIR}" SHERLOCK_DEFAULT_DATA_DIR="${SHERLOCK_DEFAULT_DATA_DIR}")
+
+# sherlock_helper(name source...) makes bin/sherlock-<name>.
+function(sherlock_helper name)
+  add_executable(sherlock-${name} ${ARGN})
+  sherlock_warnings(sherlock-${name})
+  target_link_libraries(sherlock-${name} PRIVATE sherlock::server CLI11::CLI11)
+  set_target_properties(sherlock-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  install(TARGETS sherlock-${name} RUNTIME DESTINATION bin)
+endfunction()
+
+sherlock_helper(pipeline offline/pipeline_main.cc)
+sherlock_helper(annotators offline/annotators_main.cc)
