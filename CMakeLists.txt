@@ -25,6 +25,7 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
 add_subdirectory(engine)
 add_subdirectory(annotators)

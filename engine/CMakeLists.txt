@@ -15,4 +15,7 @@ file(GLOB engine_sources CONFIGURE_DEPENDS
   frame/*.cc cas/*.cc annotator/*.cc pipeline/*.cc sources/*.cc)
 sherlock_library(engine SOURCES ${engine_sources})
 target_link_libraries(sherlock_engine PUBLIC sherlock::base Eigen3::Eigen Threads::Threads
-                                      PRIVATE yaml-cpp spdlog::spdlog opencv_core opencv_imgcodecs)
+                                      PRIVATE yaml-cpp spdlog::spdlog opencv_core opencv_imgcodecs
+                                              pcl_common pcl_io)
+# PCL headers only in the .cc files that read PCD files.
+target_include_directories(sherlock_engine SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
