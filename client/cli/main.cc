@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
 #ifdef SHERLOCK_HAS_PARSE_COMMAND
-  if (parse->parsed()) return sherlock::cli::RunParseCommand(parse_text, parse_json, std::cout, std::cerr);
+  if (parse->parsed())
+    return sherlock::cli::RunParseCommand(parse_text, parse_json, std::cout, std::cerr);
 #endif
   return 0;
 }

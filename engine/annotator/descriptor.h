@@ -13,7 +13,7 @@ std::string_view AnnotatorKindName(AnnotatorKind kind);
 
 /// Something an annotator produces: an annotation type (with the values it can take) or a view.
 struct OutputSpec {
-  std::string type;                 // annotation type or view name
+  std::string type;  // annotation type or view name
   bool is_view = false;
   std::vector<std::string> domain;  // e.g. Shape: {box, round, flat}; empty when open or numeric
 };
@@ -30,9 +30,9 @@ struct AnnotatorDescriptor {
   std::vector<std::string> input_views;        // e.g. {"cloud", "normals"}
   std::vector<std::string> input_annotations;  // e.g. {"Cluster"}
   std::vector<OutputSpec> outputs;
-  std::vector<std::string> capabilities;       // robot capabilities needed: "depth", "color"
+  std::vector<std::string> capabilities;  // robot capabilities needed: "depth", "color"
   std::vector<ParameterSpec> parameters;
-  double cost_ms = 1.0;                        // estimated cost per frame on VGA input
+  double cost_ms = 1.0;  // estimated cost per frame on VGA input
 
   bool Produces(const std::string& type) const;
   const OutputSpec* Output(const std::string& type) const;

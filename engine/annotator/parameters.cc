@@ -8,10 +8,14 @@ namespace sherlock {
 
 std::string_view ParameterTypeName(ParameterType type) {
   switch (type) {
-    case ParameterType::kBool: return "bool";
-    case ParameterType::kInt: return "int";
-    case ParameterType::kDouble: return "double";
-    case ParameterType::kString: return "string";
+    case ParameterType::kBool:
+      return "bool";
+    case ParameterType::kInt:
+      return "int";
+    case ParameterType::kDouble:
+      return "double";
+    case ParameterType::kString:
+      return "string";
   }
   return "?";
 }

@@ -28,7 +28,8 @@ struct ParameterSpec {
 class ParameterMap {
  public:
   ParameterMap() = default;
-  explicit ParameterMap(std::map<std::string, ParameterValue> values) : values_(std::move(values)) {}
+  explicit ParameterMap(std::map<std::string, ParameterValue> values)
+      : values_(std::move(values)) {}
 
   bool GetBool(const std::string& name) const;
   int64_t GetInt(const std::string& name) const;

@@ -38,7 +38,8 @@ Result<ParameterValue> Coerce(const ParameterValue& value, ParameterType type,
       if (std::holds_alternative<int64_t>(value)) return value;
       break;
     case ParameterType::kDouble:
-      if (const auto* i = std::get_if<int64_t>(&value)) return ParameterValue(static_cast<double>(*i));
+      if (const auto* i = std::get_if<int64_t>(&value))
+        return ParameterValue(static_cast<double>(*i));
       if (const auto* d = std::get_if<double>(&value); d != nullptr && std::isfinite(*d)) {
         return value;
       }
@@ -70,8 +71,8 @@ Result<ParameterMap> Registry::ResolveParameters(
       return InvalidArgument("annotator '" + name + "' has no parameter '" + key + "'" +
                              (known.empty() ? " (it takes none)" : " (it takes: " + known + ")"));
     }
-    SHERLOCK_ASSIGN_OR_RETURN(ParameterValue v,
-                              Coerce(value, spec->type, "parameter '" + key + "' of '" + name + "'"));
+    SHERLOCK_ASSIGN_OR_RETURN(
+        ParameterValue v, Coerce(value, spec->type, "parameter '" + key + "' of '" + name + "'"));
     resolved.Set(key, std::move(v));
   }
   return resolved;

@@ -17,7 +17,7 @@ namespace sherlock {
 template <typename T>
 concept AnnotatorClass = std::derived_from<T, Annotator> && requires(const ParameterMap& params) {
   { T::Descriptor() } -> std::same_as<const AnnotatorDescriptor&>;
-  { T(params) };
+  {T(params)};
 };
 
 /// Every known annotator by name, with its descriptor and a checked factory.
@@ -26,9 +26,8 @@ class Registry {
  public:
   template <AnnotatorClass T>
   void Register() {
-    Add(T::Descriptor(), [](const ParameterMap& p) -> std::unique_ptr<Annotator> {
-      return std::make_unique<T>(p);
-    });
+    Add(T::Descriptor(),
+        [](const ParameterMap& p) -> std::unique_ptr<Annotator> { return std::make_unique<T>(p); });
   }
 
   /// Descriptors of every registered annotator, by name, without constructing any.

@@ -10,19 +10,19 @@ namespace sherlock {
 /// What went wrong, coarse enough for a caller (or a remote client) to act on.
 enum class StatusCode {
   kOk = 0,
-  kInvalidArgument,     // bad input from the caller: a malformed query, a bad config value
-  kNotFound,            // a file, annotator, object or view that does not exist
+  kInvalidArgument,  // bad input from the caller: a malformed query, a bad config value
+  kNotFound,         // a file, annotator, object or view that does not exist
   kAlreadyExists,
   kFailedPrecondition,  // the request is valid but the system is not in a state to serve it
   kOutOfRange,
   kDeadlineExceeded,
-  kCancelled,           // told to stop through a stop token
-  kResourceExhausted,   // busy: a full queue, a limit reached
-  kUnavailable,         // a peer or a sensor is not there
-  kDataLoss,            // a corrupt or truncated file
+  kCancelled,          // told to stop through a stop token
+  kResourceExhausted,  // busy: a full queue, a limit reached
+  kUnavailable,        // a peer or a sensor is not there
+  kDataLoss,           // a corrupt or truncated file
   kUnimplemented,
   kPermissionDenied,
-  kInternal,            // a bug, or an annotator that threw
+  kInternal,  // a bug, or an annotator that threw
 };
 
 std::string_view StatusCodeName(StatusCode code);
@@ -57,7 +57,9 @@ class [[nodiscard]] Status {
 
 std::ostream& operator<<(std::ostream& os, const Status& status);
 
-inline Status InvalidArgument(std::string m) { return {StatusCode::kInvalidArgument, std::move(m)}; }
+inline Status InvalidArgument(std::string m) {
+  return {StatusCode::kInvalidArgument, std::move(m)};
+}
 inline Status NotFound(std::string m) { return {StatusCode::kNotFound, std::move(m)}; }
 inline Status FailedPrecondition(std::string m) {
   return {StatusCode::kFailedPrecondition, std::move(m)};
@@ -82,8 +84,8 @@ inline Status PermissionDenied(std::string m) {
 }  // namespace sherlock
 
 /// Returns from the enclosing function if `expr` (a Status) is not ok.
-#define SHERLOCK_RETURN_IF_ERROR(expr)              \
-  do {                                              \
-    ::sherlock::Status sherlock_status_ = (expr);   \
+#define SHERLOCK_RETURN_IF_ERROR(expr)                   \
+  do {                                                   \
+    ::sherlock::Status sherlock_status_ = (expr);        \
     if (!sherlock_status_.ok()) return sherlock_status_; \
   } while (false)

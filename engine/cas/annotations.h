@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/cas/annotation.h"
+#include "engine/cas/hypothesis.h"
 
 namespace sherlock {
 
@@ -105,6 +106,65 @@ struct Cluster final : AnnotationOf<Cluster> {
     return {{"centroid", std::vector<double>{centroid_C.x(), centroid_C.y(), centroid_C.z()}},
             {"support", static_cast<double>(support_index)}};
   }
+};
+
+/// Scene annotation: sharpness of the frame as the variance of the Laplacian of its grey image
+/// (8-bit grey levels squared). Low values mean a blurred frame; the threshold is the consumer's.
+struct BlurScore final : AnnotationOf<BlurScore> {
+  static constexpr std::string_view kTypeName = "BlurScore";
+  double laplacian_variance = 0.0;
+  FieldList Fields() const override { return {{"laplacian_variance", laplacian_variance}}; }
+};
+
+/// Scene annotation: how far the camera moved since the previous frame the annotator saw. From the
+/// camera poses when both are known (from_pose = 1), else from the image shift alone.
+struct CameraMotion final : AnnotationOf<CameraMotion> {
+  static constexpr std::string_view kTypeName = "CameraMotion";
+  bool from_pose = false;
+  double translation_m = 0.0;   // |t| of X_C0C1, 0 without poses
+  double rotation_rad = 0.0;    // angle of R_C0C1, 0 without poses
+  double image_shift_px = 0.0;  // global image translation between the frames, full resolution
+  double elapsed_s = 0.0;       // stamp difference, 0 for the first frame
+  FieldList Fields() const override {
+    return {{"from_pose", from_pose ? 1.0 : 0.0},
+            {"translation", translation_m},
+            {"rotation", rotation_rad},
+            {"image_shift", image_shift_px},
+            {"elapsed", elapsed_s}};
+  }
+};
+
+/// Name of the view that holds the supporting surfaces of the frame (a SupportPlanes).
+inline constexpr char kPlanesView[] = "planes";
+
+/// One horizontal supporting surface (table, counter, shelf floor), camera frame.
+/// Plane: normal_C.dot(p_C) + offset_m = 0, with normal_C pointing up (away from the support), so
+/// the height of a point above the support is normal_C.dot(p_C) + offset_m.
+struct SupportPlane {
+  Eigen::Vector3f normal_C = Eigen::Vector3f::UnitZ();
+  float offset_m = 0.f;
+  Eigen::Vector3f centroid_C = Eigen::Vector3f::Zero();
+  /// Orthonormal in-plane axes; (u, v, normal) is right-handed.
+  Eigen::Vector3f axis_u_C = Eigen::Vector3f::UnitX();
+  Eigen::Vector3f axis_v_C = Eigen::Vector3f::UnitY();
+  /// Convex hull of the inliers in plane coordinates (metres along axis_u_C, axis_v_C from
+  /// centroid_C), counter-clockwise.
+  std::vector<Eigen::Vector2f> hull_uv_m;
+  std::vector<int32_t> inlier_pixels;  // ascending indices into the organized frame
+  Roi roi;                             // bounding rectangle of the inliers
+
+  float HeightOf(const Eigen::Vector3f& p_C) const { return normal_C.dot(p_C) + offset_m; }
+  Eigen::Vector2f PlaneCoordinates(const Eigen::Vector3f& p_C) const {
+    const Eigen::Vector3f d = p_C - centroid_C;
+    return {axis_u_C.dot(d), axis_v_C.dot(d)};
+  }
+};
+
+/// The "planes" view: every support found in the frame, largest first, and the up direction used.
+struct SupportPlanes {
+  std::vector<SupportPlane> planes;
+  Eigen::Vector3f up_C = -Eigen::Vector3f::UnitY();  // world up in the camera frame
+  bool up_from_pose = false;  // true when up came from Frame::X_WC, false when estimated
 };
 
 }  // namespace sherlock

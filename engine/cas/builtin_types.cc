@@ -41,36 +41,55 @@ std::shared_ptr<const void> DeriveCloud(const Cas& cas) {
 }  // namespace
 
 void RegisterBuiltinTypes(TypeSystem& types) {
-  types.RegisterAnnotation({"SemanticColor", "dominant colour word and the share of each word",
+  types.RegisterAnnotation({"SemanticColor",
+                            "dominant colour word and the share of each word",
                             {{"color", "string", "", "dominant colour word"},
                              {"shares", "distribution", "", "colour word -> share of pixels"}}});
-  types.RegisterAnnotation({"ColorHistogram", "normalised hue-saturation-value histogram",
+  types.RegisterAnnotation({"ColorHistogram",
+                            "normalised hue-saturation-value histogram",
                             {{"bins", "vector", "", "bin weights summing to 1"}}});
-  types.RegisterAnnotation({"Shape", "semantic shape: box, round or flat",
+  types.RegisterAnnotation({"Shape",
+                            "semantic shape: box, round or flat",
                             {{"shape", "string", "", "best shape word"},
                              {"scores", "distribution", "", "shape word -> fit score"}}});
-  types.RegisterAnnotation({"Geometry", "oriented bounding box, volume, height above support",
+  types.RegisterAnnotation({"Geometry",
+                            "oriented bounding box, volume, height above support",
                             {{"center", "vector", "m", "box centre, camera frame"},
                              {"orientation", "vector", "", "quaternion x y z w, camera frame"},
                              {"extent", "vector", "m", "full box size"},
                              {"volume", "number", "m^3", "box volume"},
                              {"height", "number", "m", "top above the support"}}});
-  types.RegisterAnnotation({"SemanticSize", "size class: small, medium or big",
-                            {{"size", "string", "", "size word"}}});
-  types.RegisterAnnotation({"Pose", "6-DoF pose",
+  types.RegisterAnnotation(
+      {"SemanticSize", "size class: small, medium or big", {{"size", "string", "", "size word"}}});
+  types.RegisterAnnotation({"Pose",
+                            "6-DoF pose",
                             {{"camera", "vector", "m", "x y z qx qy qz qw in the camera frame"},
                              {"world", "vector", "m", "x y z qx qy qz qw in the world frame"}}});
-  types.RegisterAnnotation({"Classification", "object class from a classifier",
+  types.RegisterAnnotation({"Classification",
+                            "object class from a classifier",
                             {{"class", "string", "", "class name of the knowledge base"}}});
-  types.RegisterAnnotation({"Location", "semantic-map region the object is on or in",
+  types.RegisterAnnotation({"Location",
+                            "semantic-map region the object is on or in",
                             {{"region", "string", "", "region name"},
                              {"category", "string", "", "region category"},
                              {"relation", "string", "", "on or in"}}});
-  types.RegisterAnnotation({"Detection", "a named detection by a task-specific expert",
+  types.RegisterAnnotation({"Detection",
+                            "a named detection by a task-specific expert",
                             {{"name", "string", "", "what was detected"}}});
-  types.RegisterAnnotation({"Cluster", "3D cluster the hypothesis came from",
+  types.RegisterAnnotation({"Cluster",
+                            "3D cluster the hypothesis came from",
                             {{"centroid", "vector", "m", "centroid, camera frame"},
                              {"support", "number", "", "index into the planes view"}}});
+  types.RegisterAnnotation({"BlurScore",
+                            "scene: sharpness as the variance of the Laplacian",
+                            {{"laplacian_variance", "number", "", "grey levels squared"}}});
+  types.RegisterAnnotation({"CameraMotion",
+                            "scene: camera motion since the previous frame",
+                            {{"from_pose", "number", "", "1 when computed from camera poses"},
+                             {"translation", "number", "m", "camera translation"},
+                             {"rotation", "number", "rad", "camera rotation angle"},
+                             {"image_shift", "number", "px", "global image shift"},
+                             {"elapsed", "number", "s", "time since the previous frame"}}});
 
   ViewSpec rgb{kRgbView, "8-bit RGB image of the frame", true, nullptr};
   rgb.derive = [](const Cas& cas) -> std::shared_ptr<const void> {
@@ -93,6 +112,8 @@ void RegisterBuiltinTypes(TypeSystem& types) {
   types.RegisterView(std::move(cloud));
 
   types.RegisterView({kNormalsView, "unit normals per pixel, camera frame", false, nullptr});
+  types.RegisterView({kPlanesView, "horizontal supporting surfaces (SupportPlanes), camera frame",
+                      false, nullptr});
 }
 
 }  // namespace sherlock

@@ -9,9 +9,9 @@
 namespace sherlock {
 
 /// Names of the engine's views.
-inline constexpr char kRgbView[] = "rgb";        // RgbImage, from the frame
-inline constexpr char kDepthView[] = "depth";    // DepthImage in metres, from the frame
-inline constexpr char kCloudView[] = "cloud";    // OrganizedCloud, derived on first use
+inline constexpr char kRgbView[] = "rgb";      // RgbImage, from the frame
+inline constexpr char kDepthView[] = "depth";  // DepthImage in metres, from the frame
+inline constexpr char kCloudView[] = "cloud";  // OrganizedCloud, derived on first use
 
 /// Organized point cloud in the camera frame: one point per pixel, NaN where depth is invalid.
 struct OrganizedCloud {
@@ -19,7 +19,9 @@ struct OrganizedCloud {
   int height = 0;
   std::vector<Eigen::Vector3f> points_C;  // metres, camera frame (x right, y down, z forward)
 
-  const Eigen::Vector3f& at(int x, int y) const { return points_C[static_cast<size_t>(y) * width + x]; }
+  const Eigen::Vector3f& at(int x, int y) const {
+    return points_C[static_cast<size_t>(y) * width + x];
+  }
   static bool Valid(const Eigen::Vector3f& p) { return p.z() == p.z(); }  // false for NaN
 };
 

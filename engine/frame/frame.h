@@ -15,13 +15,13 @@ namespace sherlock {
 /// What a human label or a renderer says about one object in a frame. Only tests, evaluations and
 /// training read it; nothing on the perception path does.
 struct GroundTruthObject {
-  uint16_t label = 0;       // its value in GroundTruth::labels
-  std::string class_name;   // e.g. "CerealBox", or "object" when a dataset does not say
-  std::string color;        // semantic colour word, empty when unknown
-  std::string shape;        // box, round or flat, empty when unknown
-  std::string size;         // small, medium or big, empty when unknown
+  uint16_t label = 0;      // its value in GroundTruth::labels
+  std::string class_name;  // e.g. "CerealBox", or "object" when a dataset does not say
+  std::string color;       // semantic colour word, empty when unknown
+  std::string shape;       // box, round or flat, empty when unknown
+  std::string size;        // small, medium or big, empty when unknown
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // pose of the object in the world
-  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();       // full size along its own axes
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();      // full size along its own axes
 };
 
 struct GroundTruth {

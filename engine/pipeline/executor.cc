@@ -114,9 +114,10 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
           StepReport& done = report.steps[i];
           done.ran = true;
           done.duration_ms = ms;
-          if (state->told_to_stop[i] && status.ok()) {
-            status = DeadlineExceeded("annotator '" + done.annotator +
-                                      "' passed its deadline and was told to stop");
+          if (state->told_to_stop[i]) {
+            status = DeadlineExceeded(
+                "annotator '" + done.annotator + "' passed its deadline and was told to stop" +
+                (status.ok() ? std::string() : " (" + status.message() + ")"));
           }
           done.status = std::move(status);
           state->running_deadline[i].reset();

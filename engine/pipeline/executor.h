@@ -29,7 +29,8 @@ struct FrameReport {
 
 struct ExecutionOptions {
   /// The whole frame must be done by then; steps not yet started are skipped. Default: none.
-  std::chrono::steady_clock::time_point frame_deadline = std::chrono::steady_clock::time_point::max();
+  std::chrono::steady_clock::time_point frame_deadline =
+      std::chrono::steady_clock::time_point::max();
   /// Budget of each annotator; past it the annotator is told to stop. Default: 0, no budget.
   std::chrono::milliseconds step_timeout{0};
   /// Run independent annotators at the same time. Default: true.

@@ -37,12 +37,14 @@ class Pipeline {
 
 /// Why `descriptor` cannot run after `earlier` (ordered list of descriptors); empty if it can.
 /// Shared by Pipeline::Build and the planner.
-std::string MissingInput(const Registry& registry, const std::vector<const AnnotatorDescriptor*>& earlier,
+std::string MissingInput(const Registry& registry,
+                         const std::vector<const AnnotatorDescriptor*>& earlier,
                          const AnnotatorDescriptor& descriptor,
                          const std::vector<const AnnotatorDescriptor*>& later);
 
 /// For each descriptor, the earlier ones it must wait for: read-after-write, write-after-read and
 /// write-after-write on views, annotation types, and the hypothesis list.
-std::vector<std::vector<int>> StepDependencies(const std::vector<const AnnotatorDescriptor*>& steps);
+std::vector<std::vector<int>> StepDependencies(
+    const std::vector<const AnnotatorDescriptor*>& steps);
 
 }  // namespace sherlock

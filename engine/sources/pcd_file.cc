@@ -45,7 +45,8 @@ Result<Intrinsics> FitIntrinsics(const std::vector<Eigen::Vector3f>& pts, int wi
       ++n;
     }
   }
-  if (n < 100) return InvalidArgument("'" + path + "' has too few valid points to recover intrinsics");
+  if (n < 100)
+    return InvalidArgument("'" + path + "' has too few valid points to recover intrinsics");
   const Eigen::Vector2d su = au.ldlt().solve(bu), sv = av.ldlt().solve(bv);
   Intrinsics k;
   k.width = width;
@@ -104,13 +105,14 @@ Result<Frame> LoadPcdFrame(const std::string& path) {
     const uint8_t* p = cloud.data.data() + i * cloud.point_step;
     const float x = ReadAt<float>(p, *fx), y = ReadAt<float>(p, *fy), z = ReadAt<float>(p, *fz);
     const uint32_t rgba = ReadAt<uint32_t>(p, *frgb);
-    frame.rgb[i] = {static_cast<uint8_t>((rgba >> 16) & 0xff), static_cast<uint8_t>((rgba >> 8) & 0xff),
-                    static_cast<uint8_t>(rgba & 0xff)};
+    frame.rgb[i] = {static_cast<uint8_t>((rgba >> 16) & 0xff),
+                    static_cast<uint8_t>((rgba >> 8) & 0xff), static_cast<uint8_t>(rgba & 0xff)};
     const bool valid = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && z > 0.f;
     frame.depth_m[i] = valid ? z : nan;
     pts[i] = valid ? Eigen::Vector3f(x, y, z) : Eigen::Vector3f(nan, nan, nan);
     if (flabel != nullptr) {
-      truth->labels[i] = static_cast<uint16_t>(std::min<uint32_t>(ReadAt<uint32_t>(p, *flabel), 65535));
+      truth->labels[i] =
+          static_cast<uint16_t>(std::min<uint32_t>(ReadAt<uint32_t>(p, *flabel), 65535));
     }
   }
   SHERLOCK_ASSIGN_OR_RETURN(frame.intrinsics, FitIntrinsics(pts, w, h, path));

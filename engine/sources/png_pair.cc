@@ -27,7 +27,10 @@ Result<double> ParseNumber(const std::map<std::string, std::string>& ini, const 
 
 std::string Type(const cv::Mat& m) {
   std::ostringstream os;
-  os << m.channels() << "-channel " << (m.depth() == CV_8U ? "8-bit" : m.depth() == CV_16U ? "16-bit" : "non-integer");
+  os << m.channels() << "-channel "
+     << (m.depth() == CV_8U    ? "8-bit"
+         : m.depth() == CV_16U ? "16-bit"
+                               : "non-integer");
   return os.str();
 }
 
@@ -55,8 +58,8 @@ Result<Frame> LoadPngPair(const std::string& rgb_path, const std::string& depth_
       depth.cols != intrinsics.width || depth.rows != intrinsics.height) {
     std::ostringstream os;
     os << "image sizes do not match the intrinsics (" << intrinsics.width << "x"
-       << intrinsics.height << "): '" << rgb_path << "' is " << bgr.cols << "x" << bgr.rows
-       << ", '" << depth_path << "' is " << depth.cols << "x" << depth.rows;
+       << intrinsics.height << "): '" << rgb_path << "' is " << bgr.cols << "x" << bgr.rows << ", '"
+       << depth_path << "' is " << depth.cols << "x" << depth.rows;
     return InvalidArgument(os.str());
   }
   if (!(depth_scale > 0)) return InvalidArgument("depth scale must be positive");
@@ -139,9 +142,10 @@ Result<Frame> LoadRoboSherlockFolder(const std::string& folder) {
   if (fs::exists(ini)) {
     SHERLOCK_ASSIGN_OR_RETURN(k, LoadDataLoaderIntrinsics(ini.string()));
   }
-  SHERLOCK_ASSIGN_OR_RETURN(Frame frame, LoadPngPair((fs::path(folder) / ("rgb_" + stamp + ".png")).string(),
-                                                     (fs::path(folder) / ("depth_" + stamp + ".png")).string(),
-                                                     k, 1000.0));
+  SHERLOCK_ASSIGN_OR_RETURN(
+      Frame frame,
+      LoadPngPair((fs::path(folder) / ("rgb_" + stamp + ".png")).string(),
+                  (fs::path(folder) / ("depth_" + stamp + ".png")).string(), k, 1000.0));
   const fs::path vp = fs::path(folder) / ("viewpoint_" + stamp + ".vp");
   if (fs::exists(vp)) {
     SHERLOCK_ASSIGN_OR_RETURN(Eigen::Isometry3d X_WC, LoadViewpoint(vp.string()));

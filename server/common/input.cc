@@ -17,8 +17,9 @@ Result<std::shared_ptr<const Frame>> LoadInputFrame(const std::string& path) {
     SHERLOCK_ASSIGN_OR_RETURN(Frame frame, LoadPcdFrame(path));
     return std::make_shared<const Frame>(std::move(frame));
   }
-  return InvalidArgument("input '" + path +
-                         "': unknown layout (expected a .pcd file or a folder of rgb_/depth_ PNG pairs)");
+  return InvalidArgument(
+      "input '" + path +
+      "': unknown layout (expected a .pcd file or a folder of rgb_/depth_ PNG pairs)");
 }
 
 }  // namespace sherlock

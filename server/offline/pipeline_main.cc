@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   bool sequential = false;
   app.add_option("--pipeline", pipeline_name, "pipeline name in config/pipelines, or a file")
       ->capture_default_str();
-  app.add_option("--input", input, "input frame: a RoboSherlock-style folder")->capture_default_str();
+  app.add_option("--input", input, "input frame: a RoboSherlock-style folder")
+      ->capture_default_str();
   app.add_option("--repeat", repeats, "runs on the frame, for median times")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -75,13 +76,14 @@ int main(int argc, char** argv) {
       size_t valid = 0;
       const auto cloud = cas.View<OrganizedCloud>(kCloudView);
       for (const auto& p : cloud->points_C) valid += OrganizedCloud::Valid(p) ? 1 : 0;
-      std::printf("cloud: %dx%d, %zu valid points; hypotheses: %zu\n", cloud->width,
-                  cloud->height, valid, cas.hypotheses().size());
+      std::printf("cloud: %dx%d, %zu valid points; hypotheses: %zu\n", cloud->width, cloud->height,
+                  valid, cas.hypotheses().size());
     }
   }
   std::printf("%-32s %12s\n", "annotator", "median ms");
   for (const auto& step : pipeline->steps()) {
-    std::printf("%-32s %12.3f\n", step.descriptor->name.c_str(), Median(times[step.descriptor->name]));
+    std::printf("%-32s %12.3f\n", step.descriptor->name.c_str(),
+                Median(times[step.descriptor->name]));
   }
   std::printf("%-32s %12.3f\n", "frame total", Median(totals));
   return 0;

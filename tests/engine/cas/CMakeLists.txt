@@ -1,0 +1,1 @@
+sherlock_test(cas_test SOURCES cas_test.cc LIBS sherlock::engine)

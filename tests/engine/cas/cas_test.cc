@@ -1,0 +1,108 @@
+#include "engine/cas/cas.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+
+namespace sherlock {
+namespace {
+
+std::shared_ptr<const Frame> PlaneFrame(int w, int h, float depth_m) {
+  auto f = std::make_shared<Frame>();
+  f->intrinsics = {100.0, 100.0, (w - 1) / 2.0, (h - 1) / 2.0, w, h};
+  f->rgb = RgbImage(w, h, {10, 20, 30});
+  f->depth_m = DepthImage(w, h, depth_m);
+  f->depth_m.at(0, 0) = std::nanf("");
+  return f;
+}
+
+TEST(CasTest, DerivesTheOrganizedCloudFromDepthOnFirstUse) {
+  Cas cas(PlaneFrame(8, 6, 2.0f));
+  const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  ASSERT_NE(cloud, nullptr);
+  EXPECT_EQ(cloud->width, 8);
+  EXPECT_EQ(cloud->height, 6);
+  EXPECT_FALSE(OrganizedCloud::Valid(cloud->at(0, 0)));  // invalid depth stays invalid
+  // Pixel (7, 5): x = (7 - 3.5) * 2 / 100, y = (5 - 2.5) * 2 / 100.
+  EXPECT_FLOAT_EQ(cloud->at(7, 5).x(), 0.07f);
+  EXPECT_FLOAT_EQ(cloud->at(7, 5).y(), 0.05f);
+  EXPECT_FLOAT_EQ(cloud->at(7, 5).z(), 2.0f);
+  EXPECT_EQ(cas.View<OrganizedCloud>(kCloudView), cloud);  // made once
+}
+
+TEST(CasTest, FrameImagesAreViewsAndWrongTypesGiveNull) {
+  Cas cas(PlaneFrame(4, 4, 1.0f));
+  ASSERT_NE(cas.View<RgbImage>(kRgbView), nullptr);
+  EXPECT_EQ(cas.View<RgbImage>(kRgbView)->at(1, 1), (Rgb8{10, 20, 30}));
+  EXPECT_EQ(cas.View<DepthImage>(kRgbView), nullptr);
+  EXPECT_EQ(cas.View<NormalMap>(kNormalsView), nullptr);  // nobody made it
+  EXPECT_EQ(cas.View<NormalMap>("no-such-view"), nullptr);
+}
+
+TEST(CasTest, CloudIsDerivedOnceUnderConcurrentReaders) {
+  Cas cas(PlaneFrame(64, 48, 1.5f));
+  std::shared_ptr<const OrganizedCloud> a, b;
+  std::thread t1([&] { a = cas.View<OrganizedCloud>(kCloudView); });
+  std::thread t2([&] { b = cas.View<OrganizedCloud>(kCloudView); });
+  t1.join();
+  t2.join();
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a, b);
+}
+
+TEST(CasTest, HypothesesCarryTypedAnnotationsAndRoi) {
+  Cas cas(PlaneFrame(10, 10, 1.0f));
+  Hypothesis& h = cas.AddHypothesis({12, 13, 22, 35});
+  EXPECT_EQ(h.id(), 0);
+  EXPECT_EQ(h.roi(), (Roi{2, 1, 4, 3}));
+  SemanticColor low;
+  low.color = "red";
+  low.confidence = 0.4;
+  SemanticColor high;
+  high.color = "blue";
+  high.confidence = 0.9;
+  h.Add(low);
+  h.Add(high);
+  ASSERT_NE(h.Get<SemanticColor>(), nullptr);
+  EXPECT_EQ(h.Get<SemanticColor>()->color, "blue");  // highest confidence wins
+  EXPECT_EQ(h.annotations().GetAll<SemanticColor>().size(), 2u);
+  EXPECT_EQ(h.Get<Shape>(), nullptr);
+  EXPECT_EQ(h.Get<SemanticColor>()->type_name(), "SemanticColor");
+}
+
+TEST(CasTest, CopiesShareAnnotationsButNotLaterChanges) {
+  Cas cas(PlaneFrame(10, 10, 1.0f));
+  cas.AddHypothesis({1, 2, 3}).Add(Shape{});
+  Cas copy(cas);
+  copy.AddHypothesis({4});
+  EXPECT_EQ(cas.hypotheses().size(), 1u);
+  EXPECT_EQ(copy.hypotheses().size(), 2u);
+  EXPECT_EQ(copy.hypotheses()[0].Get<Shape>(), cas.hypotheses()[0].Get<Shape>());
+}
+
+TEST(CasTest, EveryBuiltinAnnotationTypeIsRegisteredUnderItsName) {
+  for (const char* name : {"SemanticColor", "ColorHistogram", "Shape", "Geometry", "SemanticSize",
+                           "Pose", "Classification", "Location", "Detection", "Cluster"}) {
+    ASSERT_TRUE(TypeSystem::Global().AnnotationId(name).has_value()) << name;
+    EXPECT_FALSE(
+        TypeSystem::Global().annotation(*TypeSystem::Global().AnnotationId(name)).fields.empty())
+        << name;
+  }
+}
+
+TEST(FrameTest, InconsistentFramesAreNamed) {
+  Frame f = *PlaneFrame(8, 6, 1.0f);
+  EXPECT_EQ(FrameInconsistency(f), "");
+  f.rgb = RgbImage(4, 4);
+  EXPECT_EQ(FrameInconsistency(f), "rgb is 4x4 but depth is 8x6");
+  f = *PlaneFrame(8, 6, 1.0f);
+  f.intrinsics.fx = -1;
+  EXPECT_EQ(FrameInconsistency(f), "focal lengths fx=-1 fy=100 must be positive");
+}
+
+}  // namespace
+}  // namespace sherlock
