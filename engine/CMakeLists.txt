@@ -12,7 +12,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/query/CMakeLists.txt)
 endif()
 
 file(GLOB engine_sources CONFIGURE_DEPENDS
-  frame/*.cc cas/*.cc annotator/*.cc pipeline/*.cc sources/*.cc)
+  frame/*.cc cas/*.cc annotator/*.cc pipeline/*.cc sources/*.cc scene/*.cc)
 sherlock_library(engine SOURCES ${engine_sources})
 target_link_libraries(sherlock_engine PUBLIC sherlock::base Eigen3::Eigen Threads::Threads
                                       PRIVATE yaml-cpp spdlog::spdlog opencv_core opencv_imgcodecs
