@@ -20,3 +20,4 @@ endfunction()
 
 sherlock_helper(pipeline offline/pipeline_main.cc)
 sherlock_helper(annotators offline/annotators_main.cc)
+sherlock_helper(evaluate offline/evaluate_main.cc)

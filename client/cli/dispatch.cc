@@ -15,6 +15,7 @@ const std::vector<HelperCommand>& HelperCommands() {
   static const std::vector<HelperCommand> commands{
       {"pipeline", "run a pipeline in-process on a frame and print per-annotator times"},
       {"annotators", "list the registered annotators and their descriptors (offline)"},
+      {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
   };
   return commands;
 }

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+#include "engine/frame/image.h"
+
+namespace sherlock {
+
+/// One connected part of the cluster extraction, before it becomes a hypothesis.
+struct ClusterPart {
+  std::vector<int32_t> pixels;  // indices into the organized frame (any order)
+  int support = -1;             // index into the planes view
+  Eigen::Vector3f centroid_C = Eigen::Vector3f::Zero();
+  float top_height_m = 0.f;     // highest point above the support
+  Eigen::Vector3f mean_rgb = Eigen::Vector3f::Zero();  // 0..255
+  int row_min = 0, row_max = -1;
+  std::vector<int> min_x, max_x;  // per row from row_min, -1 when the row is empty
+};
+
+/// Fills centroid, top height, mean colour and the per-row extent of `part` from its pixels.
+/// `rgb` may be null (then the mean colour stays zero).
+void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
+                      const std::vector<SupportPlane>& planes, ClusterPart& part);
+
+/// Joins parts of one object that a nearer occluder splits left from right: on enough rows of
+/// their overlap, the pixels between them are (nearly) all in front of both, the edges either side
+/// have similar depth, and the parts agree in top height and mean colour. A joined part keeps the
+/// union of the pixels; the absorbed one is left empty. Parts of any size take part, so that two
+/// halves each below `min_points` can make one object. Thread-safety: pure function of its input.
+void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
+                        std::vector<ClusterPart>& parts);
+
+}  // namespace sherlock

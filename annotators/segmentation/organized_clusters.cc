@@ -1,0 +1,236 @@
+#include "annotators/segmentation/organized_clusters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "annotators/common/union_find.h"
+#include "annotators/segmentation/occlusion_merge.h"
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+
+namespace sherlock {
+namespace {
+
+// The convex hull of a support rasterised in its plane coordinates, for a cheap inside test.
+class HullRaster {
+ public:
+  static constexpr float kCell = 0.01f;  // metres
+
+  explicit HullRaster(const SupportPlane& plane) {
+    if (plane.hull_uv_m.size() < 3) return;
+    u0_ = v0_ = 1e9f;
+    float u1 = -1e9f, v1 = -1e9f;
+    for (const auto& q : plane.hull_uv_m) {
+      u0_ = std::min(u0_, q.x());
+      v0_ = std::min(v0_, q.y());
+      u1 = std::max(u1, q.x());
+      v1 = std::max(v1, q.y());
+    }
+    cols_ = static_cast<int>((u1 - u0_) / kCell) + 2;
+    rows_ = static_cast<int>((v1 - v0_) / kCell) + 2;
+    mask_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+    std::vector<cv::Point> poly;
+    for (const auto& q : plane.hull_uv_m) {
+      poly.emplace_back(static_cast<int>(std::lround((q.x() - u0_) / kCell)),
+                        static_cast<int>(std::lround((q.y() - v0_) / kCell)));
+    }
+    cv::fillConvexPoly(mask_, poly, cv::Scalar(1));
+  }
+  bool Inside(const Eigen::Vector2f& uv) const {
+    if (mask_.empty()) return false;
+    const int c = static_cast<int>((uv.x() - u0_) / kCell), r = static_cast<int>((uv.y() - v0_) / kCell);
+    return c >= 0 && r >= 0 && c < cols_ && r < rows_ && mask_.at<uint8_t>(r, c) != 0;
+  }
+
+ private:
+  float u0_ = 0.f, v0_ = 0.f;
+  int cols_ = 0, rows_ = 0;
+  cv::Mat mask_;
+};
+
+}  // namespace
+
+const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
+  static const AnnotatorDescriptor d{
+      .name = "OrganizedClusters",
+      .doc = "object hypotheses above each support: connected components of the organized cloud "
+             "cut at depth jumps and concave creases, occluded parts joined",
+      .kind = AnnotatorKind::kHypothesisGenerator,
+      .per_hypothesis = true,
+      .input_views = {kCloudView, kNormalsView, kPlanesView, kRgbView},
+      .outputs = {{"Cluster", false, {}}},
+      .capabilities = {"depth"},
+      .parameters =
+          {{"min_height_m", ParameterType::kDouble, 0.008,
+            "lowest height above the support of an object point, metres"},
+           {"max_height_m", ParameterType::kDouble, 0.5,
+            "highest height above the support of an object point, metres"},
+           {"depth_jump_m", ParameterType::kDouble, 0.01,
+            "neighbours further apart in depth are not joined (at 1 m; grows with depth squared)"},
+           {"concavity", ParameterType::kDouble, 0.15,
+            "a concave crease this strong (normal change along the step) cuts the cluster"},
+           {"crease_offset_px", ParameterType::kInt, int64_t{3},
+            "pixels either side compared for the crease test"},
+           {"min_points", ParameterType::kInt, int64_t{300}, "smallest cluster, in pixels"},
+           {"min_object_height_m", ParameterType::kDouble, 0.015,
+            "clusters whose top is lower above the support are dropped, metres"},
+           {"merge_occluded", ParameterType::kBool, true,
+            "join the parts of one object split by a nearer occluder"}},
+      .cost_ms = 3.0,
+  };
+  return d;
+}
+
+OrganizedClustersAnnotator::OrganizedClustersAnnotator(const ParameterMap& params)
+    : min_height_m_(params.GetDouble("min_height_m")),
+      max_height_m_(params.GetDouble("max_height_m")),
+      depth_jump_m_(params.GetDouble("depth_jump_m")),
+      concavity_(params.GetDouble("concavity")),
+      crease_offset_px_(static_cast<int>(params.GetInt("crease_offset_px"))),
+      min_points_(static_cast<int>(params.GetInt("min_points"))),
+      min_object_height_m_(params.GetDouble("min_object_height_m")),
+      merge_occluded_(params.GetBool("merge_occluded")) {}
+
+Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) {
+  const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  const auto normals = cas.View<NormalMap>(kNormalsView);
+  const auto planes = cas.View<SupportPlanes>(kPlanesView);
+  if (cloud == nullptr || normals == nullptr || planes == nullptr) {
+    return FailedPrecondition("OrganizedClusters: needs the cloud, normals and planes views");
+  }
+  const int w = cloud->width, h = cloud->height;
+  const size_t n = static_cast<size_t>(w) * h;
+  const auto& pts = cloud->points_C;
+  const auto& nrm = normals->normals_C;
+  if (planes->planes.empty()) return Status::Ok();
+
+  // 1. Candidates: the lowest support each point stands on, if any.
+  std::vector<HullRaster> hulls;
+  for (const auto& plane : planes->planes) hulls.emplace_back(plane);
+  std::vector<int8_t> support(n, -1);
+  const float lo = static_cast<float>(min_height_m_), hi = static_cast<float>(max_height_m_);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = pts[i];
+    if (!OrganizedCloud::Valid(p)) continue;
+    float best = hi;
+    for (size_t s = 0; s < planes->planes.size(); ++s) {
+      const SupportPlane& plane = planes->planes[s];
+      const float height = plane.HeightOf(p);
+      if (height < lo || height >= best) continue;
+      if (!hulls[s].Inside(plane.PlaneCoordinates(p))) continue;
+      best = height;
+      support[i] = static_cast<int8_t>(s);
+    }
+  }
+  if (context.ShouldStop()) return Cancelled("OrganizedClusters: told to stop");
+
+  const float jump_1m = static_cast<float>(depth_jump_m_);
+  auto continuous = [&](size_t a, size_t b, float scale) {
+    const float z = pts[a].z();
+    return std::abs(pts[a].z() - pts[b].z()) < scale * std::max(0.004f, jump_1m * z * z);
+  };
+  // 2. Concave creases: pixels whose neighbours k pixels either side turn towards each other.
+  const int k = std::max(1, crease_offset_px_);
+  const float concavity = static_cast<float>(concavity_);
+  std::vector<char> crease(n, 0);
+  auto concave = [&](size_t a, size_t b) {
+    if (support[a] < 0 || support[b] < 0) return false;
+    const Eigen::Vector3f& na = nrm[a];
+    const Eigen::Vector3f& nb = nrm[b];
+    if (na.z() != na.z() || nb.z() != nb.z()) return false;
+    if (!continuous(a, b, static_cast<float>(2 * k))) return false;
+    const Eigen::Vector3f d = pts[b] - pts[a];
+    const float len = d.norm();
+    return len > 0.f && (nb - na).dot(d) < -concavity * len;
+  };
+  for (int y = k; y < h - k; ++y) {
+    for (int x = k; x < w - k; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      if (support[i] < 0) continue;
+      if (concave(i - k, i + k) || concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
+        crease[i] = 1;
+      }
+    }
+  }
+  // 3. Connected components of the candidates off the creases.
+  UnionFind components(static_cast<int>(n));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      if (support[i] < 0 || crease[i]) continue;
+      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1] && continuous(i, i + 1, 1.f)) {
+        components.Join(static_cast<int>(i), static_cast<int>(i + 1));
+      }
+      if (y + 1 < h && support[i + w] == support[i] && !crease[i + w] &&
+          continuous(i, i + w, 1.f)) {
+        components.Join(static_cast<int>(i), static_cast<int>(i + w));
+      }
+    }
+  }
+  std::vector<int32_t> label(n, -1);
+  for (size_t i = 0; i < n; ++i) {
+    if (support[i] >= 0 && !crease[i]) label[i] = components.Find(static_cast<int>(i));
+  }
+  // 4. Crease pixels join a continuous neighbouring component, growing inwards from both sides.
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < n; ++i) {
+    if (crease[i]) pending.push_back(i);
+  }
+  for (int pass = 0; pass <= k + 1 && !pending.empty(); ++pass) {
+    std::vector<std::pair<size_t, int32_t>> assigned;
+    std::vector<size_t> still;
+    for (size_t i : pending) {
+      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+      int32_t found = -1;
+      const size_t neighbours[4] = {x > 0 ? i - 1 : i, x + 1 < w ? i + 1 : i, y > 0 ? i - w : i,
+                                    y + 1 < h ? i + w : i};
+      for (size_t j : neighbours) {
+        if (j != i && label[j] >= 0 && support[j] == support[i] && continuous(i, j, 1.f)) {
+          found = label[j];
+          break;
+        }
+      }
+      if (found >= 0) {
+        assigned.emplace_back(i, found);
+      } else {
+        still.push_back(i);
+      }
+    }
+    for (const auto& [i, l] : assigned) label[i] = l;
+    pending.swap(still);
+  }
+  if (context.ShouldStop()) return Cancelled("OrganizedClusters: told to stop");
+
+  // 5. Parts: pixels per component, in scan order; small and flat ones dropped.
+  std::vector<int32_t> part_of_root(n, -1);
+  std::vector<ClusterPart> parts;
+  for (size_t i = 0; i < n; ++i) {
+    const int32_t root = label[i];
+    if (root < 0) continue;
+    if (part_of_root[root] < 0) {
+      part_of_root[root] = static_cast<int32_t>(parts.size());
+      parts.emplace_back();
+      parts.back().support = support[i];
+    }
+    parts[part_of_root[root]].pixels.push_back(static_cast<int32_t>(i));
+  }
+  const auto rgb = cas.View<RgbImage>(kRgbView);
+  for (auto& part : parts) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
+  if (merge_occluded_) MergeOccludedParts(*cloud, static_cast<size_t>(min_points_), parts);
+
+  for (auto& part : parts) {
+    if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
+    if (part.top_height_m < min_object_height_m_) continue;
+    std::sort(part.pixels.begin(), part.pixels.end());
+    Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
+    Cluster cluster;
+    cluster.source = "OrganizedClusters";
+    cluster.centroid_C = part.centroid_C.cast<double>();
+    cluster.support_index = part.support;
+    hyp.Add(std::move(cluster));
+  }
+  return Status::Ok();
+}
+
+}  // namespace sherlock

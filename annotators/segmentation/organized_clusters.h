@@ -1,0 +1,39 @@
+#pragma once
+
+#include "engine/annotator/annotator.h"
+#include "engine/annotator/descriptor.h"
+
+namespace sherlock {
+
+/// The paper's PointCloudClusterExtractor for the organized frame: object hypotheses standing on
+/// the supports of the "planes" view.
+///
+/// A pixel is a candidate when it lies between `min_height_m` and `max_height_m` above a support
+/// and projects inside the support's convex hull. Candidates are joined to their 4-neighbours by
+/// connected components unless the depth jumps between them (`depth_jump_m` at 1 m, growing with
+/// the square of the depth) or a concave crease separates them (the normals of pixels
+/// `crease_offset_px` either side turn towards each other by more than `concavity`): that cuts
+/// stacked boxes and touching objects apart while the convex edges of one box keep it whole. Parts
+/// of one object split by a nearer occluder are joined when, row by row, everything between them is
+/// in front of both and their colours and heights agree (ClusterMerger in the .cc).
+///
+/// Inputs: views cloud, normals, planes, rgb. Outputs: hypotheses with a Cluster annotation.
+/// Thread-safety: Process() is reentrant.
+class OrganizedClustersAnnotator final : public Annotator {
+ public:
+  static const AnnotatorDescriptor& Descriptor();
+  explicit OrganizedClustersAnnotator(const ParameterMap& params);
+  Status Process(Cas& cas, const RunContext& context) override;
+
+ private:
+  double min_height_m_;
+  double max_height_m_;
+  double depth_jump_m_;
+  double concavity_;
+  int crease_offset_px_;
+  int min_points_;
+  double min_object_height_m_;
+  bool merge_occluded_;
+};
+
+}  // namespace sherlock

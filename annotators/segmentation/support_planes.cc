@@ -1,0 +1,278 @@
+#include "annotators/segmentation/support_planes.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "annotators/common/union_find.h"
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+
+namespace sherlock {
+namespace {
+
+constexpr float kDegToRad = static_cast<float>(M_PI / 180.0);
+
+struct Sample {
+  int32_t pixel;
+  Eigen::Vector3f p_C;
+  Eigen::Vector3f n_C;
+};
+
+struct PlaneFit {
+  Eigen::Vector3f normal_C;
+  float offset_m;
+  Eigen::Vector3f centroid_C;
+};
+
+// Least-squares plane through `points` (PCA), its normal turned towards `up_C`.
+PlaneFit FitPlane(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& up_C) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p.cast<double>();
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  Eigen::Vector3f n = solver.eigenvectors().col(0).cast<float>().normalized();
+  if (n.dot(up_C) < 0.f) n = -n;
+  const Eigen::Vector3f c = mean.cast<float>();
+  return {n, -n.dot(c), c};
+}
+
+// The normal mode that points most against the image y axis: the up direction of a camera held
+// roughly upright. Modes are found greedily among up to 600 normals (12 degree cones).
+Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
+  const size_t stride = std::max<size_t>(1, samples.size() / 600);
+  std::vector<Eigen::Vector3f> normals;
+  for (size_t i = 0; i < samples.size(); i += stride) normals.push_back(samples[i].n_C);
+  const float cos_cone = std::cos(12.f * kDegToRad);
+  const size_t min_mode = std::max<size_t>(10, normals.size() / 20);
+  std::vector<char> taken(normals.size(), 0);
+  Eigen::Vector3f best_up = -Eigen::Vector3f::UnitY();
+  float best_score = -2.f;
+  for (int round = 0; round < 5; ++round) {
+    size_t best_i = 0, best_count = 0;
+    for (size_t i = 0; i < normals.size(); ++i) {
+      if (taken[i]) continue;
+      size_t count = 0;
+      for (size_t j = 0; j < normals.size(); ++j) {
+        count += (!taken[j] && normals[i].dot(normals[j]) > cos_cone) ? 1 : 0;
+      }
+      if (count > best_count) best_count = count, best_i = i;
+    }
+    if (best_count < min_mode) break;
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (size_t j = 0; j < normals.size(); ++j) {
+      if (!taken[j] && normals[best_i].dot(normals[j]) > cos_cone) {
+        mean += normals[j];
+        taken[j] = 1;
+      }
+    }
+    mean.normalize();
+    if (-mean.y() > best_score) best_score = -mean.y(), best_up = mean;
+  }
+  return best_up;
+}
+
+}  // namespace
+
+const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
+  static const AnnotatorDescriptor d{
+      .name = "SupportPlanes",
+      .doc = "horizontal supporting surfaces (table, counter, shelf floors) from the organized "
+             "cloud, using the camera pose's up direction when known",
+      .kind = AnnotatorKind::kAnnotator,
+      .per_hypothesis = false,
+      .input_views = {kCloudView, kNormalsView},
+      .outputs = {{kPlanesView, true, {}}},
+      .capabilities = {"depth"},
+      .parameters =
+          {{"sample_step", ParameterType::kInt, int64_t{4},
+            "pixel stride of the samples used to find planes and their regions"},
+           {"max_tilt_deg", ParameterType::kDouble, 15.0,
+            "largest angle between a support's normal and up, degrees"},
+           {"inlier_distance_m", ParameterType::kDouble, 0.012,
+            "plane distance of inliers at 1 m; grows with the square of the depth"},
+           {"min_area_m2", ParameterType::kDouble, 0.04,
+            "smallest support area (convex hull of its inliers), square metres"},
+           {"max_planes", ParameterType::kInt, int64_t{4}, "most supports reported per frame"}},
+      .cost_ms = 1.5,
+  };
+  return d;
+}
+
+SupportPlanesAnnotator::SupportPlanesAnnotator(const ParameterMap& params)
+    : sample_step_(static_cast<int>(params.GetInt("sample_step"))),
+      max_tilt_deg_(params.GetDouble("max_tilt_deg")),
+      inlier_distance_m_(params.GetDouble("inlier_distance_m")),
+      min_area_m2_(params.GetDouble("min_area_m2")),
+      max_planes_(static_cast<int>(params.GetInt("max_planes"))) {}
+
+Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
+  const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  const auto normals = cas.View<NormalMap>(kNormalsView);
+  if (cloud == nullptr || normals == nullptr) {
+    return FailedPrecondition("SupportPlanes: needs the cloud and normals views");
+  }
+  if (sample_step_ < 1) return InvalidArgument("SupportPlanes: sample_step must be at least 1");
+  const int w = cloud->width, h = cloud->height, step = sample_step_;
+  const auto& pts = cloud->points_C;
+  const auto& nrm = normals->normals_C;
+
+  std::vector<Sample> samples;
+  samples.reserve(static_cast<size_t>(w / step + 1) * (h / step + 1));
+  for (int y = step / 2; y < h; y += step) {
+    for (int x = step / 2; x < w; x += step) {
+      const int32_t i = y * w + x;
+      if (OrganizedCloud::Valid(pts[i]) && nrm[i].z() == nrm[i].z()) {
+        samples.push_back({i, pts[i], nrm[i]});
+      }
+    }
+  }
+  auto result = std::make_shared<SupportPlanes>();
+  const std::optional<Eigen::Isometry3d>& X_WC = cas.frame().X_WC;
+  if (X_WC) {
+    result->up_C = (X_WC->rotation().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
+    result->up_from_pose = true;
+  } else {
+    result->up_C = EstimateUp(samples);
+  }
+  const Eigen::Vector3f up = result->up_C;
+  const float cos_tilt = std::cos(static_cast<float>(max_tilt_deg_) * kDegToRad);
+
+  // Height histogram (1 cm bins) of the up-facing samples; its peaks are candidate planes.
+  std::vector<const Sample*> facing;
+  float h_min = 1e9f, h_max = -1e9f;
+  for (const auto& s : samples) {
+    if (s.n_C.dot(up) < cos_tilt) continue;
+    facing.push_back(&s);
+    const float height = up.dot(s.p_C);
+    h_min = std::min(h_min, height);
+    h_max = std::max(h_max, height);
+  }
+  std::vector<PlaneFit> candidates;
+  const size_t min_samples = 30;
+  if (facing.size() >= min_samples) {
+    const int bins = static_cast<int>((h_max - h_min) / 0.01f) + 1;
+    std::vector<int> hist(bins, 0);
+    for (const Sample* s : facing) ++hist[static_cast<int>((up.dot(s->p_C) - h_min) / 0.01f)];
+    std::vector<int> smooth(bins, 0);
+    for (int b = 0; b < bins; ++b) {
+      smooth[b] = 2 * hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
+    }
+    for (int round = 0; round < 2 * max_planes_; ++round) {
+      const int peak = static_cast<int>(std::max_element(smooth.begin(), smooth.end()) -
+                                        smooth.begin());
+      if (smooth[peak] < static_cast<int>(4 * min_samples)) break;
+      for (int b = std::max(0, peak - 3); b <= std::min(bins - 1, peak + 3); ++b) smooth[b] = 0;
+      const float center = h_min + (static_cast<float>(peak) + 0.5f) * 0.01f;
+      std::vector<Eigen::Vector3f> members;
+      for (const Sample* s : facing) {
+        if (std::abs(up.dot(s->p_C) - center) < 0.02f) members.push_back(s->p_C);
+      }
+      if (members.size() < min_samples) continue;
+      PlaneFit fit = FitPlane(members, up);
+      if (fit.normal_C.dot(up) < cos_tilt) continue;
+      candidates.push_back(fit);
+    }
+  }
+  if (context.ShouldStop()) return Cancelled("SupportPlanes: told to stop");
+
+  // Label every pixel with the first candidate plane it lies on.
+  const int gw = (w + step - 1) / step, gh = (h + step - 1) / step;
+  std::vector<int8_t> label(static_cast<size_t>(w) * h, -1);
+  const float cos_loose = std::cos(35.f * kDegToRad);
+  const float base = static_cast<float>(inlier_distance_m_);
+  for (size_t i = 0; i < label.size() && !candidates.empty(); ++i) {
+    const Eigen::Vector3f& p = pts[i];
+    if (!OrganizedCloud::Valid(p)) continue;
+    const float thr = base * (0.5f + 0.5f * p.z() * p.z());
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      if (std::abs(candidates[c].normal_C.dot(p) + candidates[c].offset_m) < thr) {
+        const Eigen::Vector3f& n = nrm[i];
+        if (n.z() == n.z() && n.dot(candidates[c].normal_C) < cos_loose) break;
+        label[i] = static_cast<int8_t>(c);
+        break;
+      }
+    }
+  }
+  // Connected regions of each plane on the sample grid.
+  auto grid_label = [&](int gx, int gy) {
+    const int x = std::min(w - 1, gx * step + step / 2), y = std::min(h - 1, gy * step + step / 2);
+    return label[static_cast<size_t>(y) * w + x];
+  };
+  UnionFind regions(gw * gh);
+  for (int gy = 0; gy < gh; ++gy) {
+    for (int gx = 0; gx < gw; ++gx) {
+      const int8_t l = grid_label(gx, gy);
+      if (l < 0) continue;
+      if (gx + 1 < gw && grid_label(gx + 1, gy) == l) regions.Join(gy * gw + gx, gy * gw + gx + 1);
+      if (gy + 1 < gh && grid_label(gx, gy + 1) == l) regions.Join(gy * gw + gx, (gy + 1) * gw + gx);
+    }
+  }
+  std::vector<std::vector<int>> region_cells(gw * gh);
+  for (int c = 0; c < gw * gh; ++c) {
+    if (grid_label(c % gw, c / gw) >= 0) region_cells[regions.Find(c)].push_back(c);
+  }
+  std::vector<int> support_of_root(gw * gh, -1);
+  std::vector<SupportPlane> planes;
+  for (int root = 0; root < gw * gh; ++root) {
+    const auto& cells = region_cells[root];
+    if (cells.size() < min_samples) continue;
+    std::vector<Eigen::Vector3f> members;
+    members.reserve(cells.size());
+    for (int c : cells) {
+      const int x = std::min(w - 1, (c % gw) * step + step / 2);
+      const int y = std::min(h - 1, (c / gw) * step + step / 2);
+      members.push_back(pts[static_cast<size_t>(y) * w + x]);
+    }
+    const PlaneFit fit = FitPlane(members, up);
+    if (fit.normal_C.dot(up) < cos_tilt) continue;
+    SupportPlane plane;
+    plane.normal_C = fit.normal_C;
+    plane.offset_m = fit.offset_m;
+    plane.centroid_C = fit.centroid_C;
+    const Eigen::Vector3f seed =
+        std::abs(fit.normal_C.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+    plane.axis_u_C = fit.normal_C.cross(seed).normalized();
+    plane.axis_v_C = fit.normal_C.cross(plane.axis_u_C);
+    std::vector<cv::Point2f> uv;
+    uv.reserve(members.size());
+    for (const auto& p : members) {
+      const Eigen::Vector2f q = plane.PlaneCoordinates(p);
+      uv.emplace_back(q.x(), q.y());
+    }
+    std::vector<cv::Point2f> hull;
+    cv::convexHull(uv, hull, /*clockwise=*/false);
+    if (cv::contourArea(hull) < min_area_m2_) continue;
+    for (const auto& q : hull) plane.hull_uv_m.emplace_back(q.x, q.y);
+    support_of_root[root] = static_cast<int>(planes.size());
+    planes.push_back(std::move(plane));
+  }
+  // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region.
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      if (label[i] < 0) continue;
+      const int cell = std::min(gh - 1, y / step) * gw + std::min(gw - 1, x / step);
+      if (grid_label(cell % gw, cell / gw) != label[i]) continue;
+      const int s = support_of_root[regions.Find(cell)];
+      if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(i));
+    }
+  }
+  std::sort(planes.begin(), planes.end(), [](const SupportPlane& a, const SupportPlane& b) {
+    return a.inlier_pixels.size() > b.inlier_pixels.size();
+  });
+  if (static_cast<int>(planes.size()) > max_planes_) planes.resize(max_planes_);
+  for (auto& plane : planes) plane.roi = RoiOfPixels(plane.inlier_pixels, w);
+  result->planes = std::move(planes);
+  cas.SetView<SupportPlanes>(kPlanesView, std::move(result));
+  return Status::Ok();
+}
+
+}  // namespace sherlock
