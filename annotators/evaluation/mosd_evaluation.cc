@@ -14,9 +14,10 @@ std::string MosdCategory(int index) {
   return "cylindric";
 }
 
-Result<std::vector<MosdSceneResult>> EvaluateMosd(const std::string& folder,
-                                                  const Pipeline& pipeline, Executor& executor,
-                                                  const std::vector<int>& scenes) {
+Result<std::vector<MosdSceneResult>> EvaluateMosd(
+    const std::string& folder, const Pipeline& pipeline, Executor& executor,
+    const std::vector<int>& scenes,
+    const std::function<void(const MosdSceneResult&, const Cas&)>& inspect) {
   std::vector<MosdSceneResult> results;
   for (int index : scenes) {
     const std::string path = folder + "/learn" + std::to_string(index) + ".pcd";
@@ -32,6 +33,7 @@ Result<std::vector<MosdSceneResult>> EvaluateMosd(const std::string& folder,
     r.index = index;
     r.category = MosdCategory(index);
     r.counts = MatchCentroids(truth, HypothesisCentroids(cas), kMosdMatchDistance_m);
+    if (inspect) inspect(r, cas);
     results.push_back(r);
   }
   return results;

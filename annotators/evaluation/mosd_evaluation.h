@@ -35,10 +35,12 @@ inline constexpr double kMosdMatchDistance_m = 0.05;
 
 /// Runs `pipeline` on folder/learn<i>.pcd for every i in `scenes` and matches the hypotheses to
 /// the human labels. A missing or unreadable scene is an error naming the file.
+/// `inspect`, when given, sees each scene's Cas after the pipeline ran (for diagnostics).
 /// Thread-safety: uses `executor` from this thread only.
-Result<std::vector<MosdSceneResult>> EvaluateMosd(const std::string& folder,
-                                                  const Pipeline& pipeline, Executor& executor,
-                                                  const std::vector<int>& scenes);
+Result<std::vector<MosdSceneResult>> EvaluateMosd(
+    const std::string& folder, const Pipeline& pipeline, Executor& executor,
+    const std::vector<int>& scenes,
+    const std::function<void(const MosdSceneResult&, const Cas&)>& inspect = nullptr);
 
 /// Totals of the results accepted by `keep`, by category ("all" for every one of them).
 std::vector<std::pair<std::string, MosdSummary>> SummarizeMosd(

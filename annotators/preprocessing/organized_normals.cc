@@ -6,6 +6,45 @@
 #include "engine/cas/views.h"
 
 namespace sherlock {
+namespace {
+
+// One pass of a box average along rows (step 1) or columns (step w) over neighbours within
+// `radius` that are valid and depth-continuous with the centre; the result is renormalised.
+void BoxPass(const OrganizedCloud& cloud, int radius, float ratio, bool along_rows,
+             const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>& out) {
+  const int w = cloud.width, h = cloud.height;
+  const int step = along_rows ? 1 : w;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int i = y * w + x;
+      const Eigen::Vector3f& c = in[i];
+      if (c.z() != c.z()) {
+        out[i] = Eigen::Vector3f(nan, nan, nan);
+        continue;
+      }
+      const int pos = along_rows ? x : y, len = along_rows ? w : h;
+      const float z = cloud.points_C[i].z(), jump = ratio * z;
+      Eigen::Vector3f sum = c;
+      for (int d = -radius; d <= radius; ++d) {
+        if (d == 0 || pos + d < 0 || pos + d >= len) continue;
+        const int j = i + d * step;
+        const Eigen::Vector3f& q = in[j];
+        if (q.z() == q.z() && std::abs(cloud.points_C[j].z() - z) < jump) sum += q;
+      }
+      out[i] = sum.normalized();
+    }
+  }
+}
+
+}  // namespace
+
+void OrganizedNormalsAnnotator::Smooth(const OrganizedCloud& cloud, int radius, float ratio,
+                                       NormalMap& normals) {
+  std::vector<Eigen::Vector3f> tmp(normals.normals_C.size());
+  BoxPass(cloud, radius, ratio, /*along_rows=*/true, normals.normals_C, tmp);
+  BoxPass(cloud, radius, ratio, /*along_rows=*/false, tmp, normals.normals_C);
+}
 
 const AnnotatorDescriptor& OrganizedNormalsAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
@@ -19,7 +58,10 @@ const AnnotatorDescriptor& OrganizedNormalsAnnotator::Descriptor() {
       .parameters = {{"window", ParameterType::kInt, int64_t{3},
                       "neighbour distance in pixels on each side"},
                      {"max_depth_jump_ratio", ParameterType::kDouble, 0.05,
-                      "neighbours whose depth differs by more than this share are not used"}},
+                      "neighbours whose depth differs by more than this share are not used"},
+                     {"smoothing_radius", ParameterType::kInt, int64_t{2},
+                      "radius of the separable box average of the normals (0: none), skipping "
+                      "neighbours across a depth jump"}},
       .cost_ms = 3.0,
   };
   return d;
@@ -27,7 +69,8 @@ const AnnotatorDescriptor& OrganizedNormalsAnnotator::Descriptor() {
 
 OrganizedNormalsAnnotator::OrganizedNormalsAnnotator(const ParameterMap& params)
     : window_(static_cast<int>(params.GetInt("window"))),
-      max_depth_jump_ratio_(params.GetDouble("max_depth_jump_ratio")) {}
+      max_depth_jump_ratio_(params.GetDouble("max_depth_jump_ratio")),
+      smoothing_radius_(static_cast<int>(params.GetInt("smoothing_radius"))) {}
 
 Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);
@@ -68,6 +111,7 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
       normals->normals_C[i] = n;
     }
   }
+  if (smoothing_radius_ > 0) Smooth(*cloud, smoothing_radius_, ratio, *normals);
   cas.SetView<NormalMap>(kNormalsView, std::move(normals));
   return Status::Ok();
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "annotators/common/union_find.h"
 
 namespace sherlock {
 namespace {
@@ -118,6 +121,64 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
         merged = true;
       }
     }
+  }
+}
+
+void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
+                          std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts) {
+  constexpr int kMinSharedBoundary = 12;
+  constexpr float kChromaAgreement = 0.035f;
+  const int w = cloud.width, h = cloud.height;
+  std::map<std::pair<int, int>, int> shared;
+  auto touch = [&](size_t a, size_t b) {
+    const int pa = part_of_pixel[a], pb = part_of_pixel[b];
+    if (pa < 0 || pb < 0 || pa == pb) return;
+    const float z = cloud.points_C[a].z();
+    if (std::abs(z - cloud.points_C[b].z()) > std::max(0.004f, depth_jump_1m_m * z * z)) return;
+    ++shared[{std::min(pa, pb), std::max(pa, pb)}];
+  };
+  for (int y = 0; y + 1 < h; ++y) {
+    for (int x = 0; x + 1 < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      touch(i, i + 1);
+      touch(i, i + w);
+    }
+  }
+  auto chroma = [](const Eigen::Vector3f& rgb) -> Eigen::Vector2f {
+    const float sum = std::max(1.f, rgb.sum());
+    return {rgb.x() / sum, rgb.y() / sum};
+  };
+  UnionFind groups(static_cast<int>(parts.size()));
+  for (const auto& [pair, count] : shared) {
+    if (count < kMinSharedBoundary) continue;
+    const ClusterPart& a = parts[pair.first];
+    const ClusterPart& b = parts[pair.second];
+    if (a.support != b.support) continue;
+    const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points;
+    const bool same_colour = (chroma(a.mean_rgb) - chroma(b.mean_rgb)).norm() < kChromaAgreement;
+    if (fragment || same_colour) groups.Join(pair.first, pair.second);
+  }
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const int root = groups.Find(static_cast<int>(p));
+    if (root == static_cast<int>(p)) continue;
+    ClusterPart& target = parts[root];
+    ClusterPart& source = parts[p];
+    const float wt = static_cast<float>(target.pixels.size());
+    const float ws = static_cast<float>(source.pixels.size());
+    target.mean_rgb = (wt * target.mean_rgb + ws * source.mean_rgb) / std::max(1.f, wt + ws);
+    target.top_height_m = std::max(target.top_height_m, source.top_height_m);
+    for (int32_t i : source.pixels) part_of_pixel[i] = root;
+    target.pixels.insert(target.pixels.end(), source.pixels.begin(), source.pixels.end());
+    source.pixels.clear();
+    source.row_max = -1;
+  }
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (groups.Find(static_cast<int>(p)) != static_cast<int>(p) || parts[p].pixels.empty()) continue;
+    const float top = parts[p].top_height_m;
+    const Eigen::Vector3f colour = parts[p].mean_rgb;
+    ComputePartStats(cloud, nullptr, {}, parts[p]);
+    parts[p].top_height_m = top;
+    parts[p].mean_rgb = colour;
   }
 }
 

@@ -34,4 +34,12 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
 void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
                         std::vector<ClusterPart>& parts);
 
+/// Joins parts that touch along a concave crease (depth-continuous neighbours with different
+/// parts) when they are one object cut by its own concavity — the inside of a bowl or mug against
+/// its outside: their chromaticities agree, or one of them is a fragment smaller than
+/// `fragment_points` sharing a long boundary. Stacked boxes of different print stay apart.
+/// `part_of_pixel` gives each pixel's index into `parts` (-1 for none) and is kept up to date.
+void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
+                          std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts);
+
 }  // namespace sherlock

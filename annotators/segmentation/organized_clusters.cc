@@ -75,6 +75,10 @@ const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
            {"min_points", ParameterType::kInt, int64_t{300}, "smallest cluster, in pixels"},
            {"min_object_height_m", ParameterType::kDouble, 0.015,
             "clusters whose top is lower above the support are dropped, metres"},
+           {"merge_creases", ParameterType::kBool, true,
+            "join parts cut by a concave crease that agree in colour, and small fragments"},
+           {"fragment_points", ParameterType::kInt, int64_t{1500},
+            "parts smaller than this, in pixels, join the part they share a crease with"},
            {"merge_occluded", ParameterType::kBool, true,
             "join the parts of one object split by a nearer occluder"}},
       .cost_ms = 3.0,
@@ -90,6 +94,8 @@ OrganizedClustersAnnotator::OrganizedClustersAnnotator(const ParameterMap& param
       crease_offset_px_(static_cast<int>(params.GetInt("crease_offset_px"))),
       min_points_(static_cast<int>(params.GetInt("min_points"))),
       min_object_height_m_(params.GetDouble("min_object_height_m")),
+      merge_creases_(params.GetBool("merge_creases")),
+      fragment_points_(static_cast<int>(params.GetInt("fragment_points"))),
       merge_occluded_(params.GetBool("merge_occluded")) {}
 
 Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) {
@@ -217,6 +223,14 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   const auto rgb = cas.View<RgbImage>(kRgbView);
   for (auto& part : parts) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
+  if (merge_creases_) {
+    std::vector<int32_t> part_of_pixel(n, -1);
+    for (size_t p = 0; p < parts.size(); ++p) {
+      for (int32_t i : parts[p].pixels) part_of_pixel[i] = static_cast<int32_t>(p);
+    }
+    MergeCreaseFragments(*cloud, jump_1m, static_cast<size_t>(fragment_points_), part_of_pixel,
+                         parts);
+  }
   if (merge_occluded_) MergeOccludedParts(*cloud, static_cast<size_t>(min_points_), parts);
 
   for (auto& part : parts) {

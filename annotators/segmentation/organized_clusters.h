@@ -33,6 +33,8 @@ class OrganizedClustersAnnotator final : public Annotator {
   int crease_offset_px_;
   int min_points_;
   double min_object_height_m_;
+  bool merge_creases_;
+  int fragment_points_;
   bool merge_occluded_;
 };
 

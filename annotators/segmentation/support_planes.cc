@@ -14,6 +14,7 @@ namespace sherlock {
 namespace {
 
 constexpr float kDegToRad = static_cast<float>(M_PI / 180.0);
+constexpr size_t kMinSamples = 30;  // fewest samples of a candidate plane or a support region
 
 struct Sample {
   int32_t pixel;
@@ -79,6 +80,47 @@ Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
   return best_up;
 }
 
+// Candidate planes: peaks of the height histogram (1 cm bins) of the samples facing `up`, fitted
+// by least squares, best first.
+std::vector<PlaneFit> FindCandidates(const std::vector<Sample>& samples, const Eigen::Vector3f& up,
+                                     float cos_tilt, int max_candidates) {
+  std::vector<PlaneFit> candidates;
+  std::vector<const Sample*> facing;
+  float h_min = 1e9f, h_max = -1e9f;
+  for (const auto& s : samples) {
+    if (s.n_C.dot(up) < cos_tilt) continue;
+    facing.push_back(&s);
+    const float height = up.dot(s.p_C);
+    h_min = std::min(h_min, height);
+    h_max = std::max(h_max, height);
+  }
+  if (facing.size() >= kMinSamples) {
+    const int bins = static_cast<int>((h_max - h_min) / 0.01f) + 1;
+    std::vector<int> hist(bins, 0);
+    for (const Sample* s : facing) ++hist[static_cast<int>((up.dot(s->p_C) - h_min) / 0.01f)];
+    std::vector<int> smooth(bins, 0);
+    for (int b = 0; b < bins; ++b) {
+      smooth[b] = 2 * hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
+    }
+    for (int round = 0; round < max_candidates; ++round) {
+      const int peak = static_cast<int>(std::max_element(smooth.begin(), smooth.end()) -
+                                        smooth.begin());
+      if (smooth[peak] < static_cast<int>(4 * kMinSamples)) break;
+      for (int b = std::max(0, peak - 3); b <= std::min(bins - 1, peak + 3); ++b) smooth[b] = 0;
+      const float center = h_min + (static_cast<float>(peak) + 0.5f) * 0.01f;
+      std::vector<Eigen::Vector3f> members;
+      for (const Sample* s : facing) {
+        if (std::abs(up.dot(s->p_C) - center) < 0.02f) members.push_back(s->p_C);
+      }
+      if (members.size() < kMinSamples) continue;
+      PlaneFit fit = FitPlane(members, up);
+      if (fit.normal_C.dot(up) < cos_tilt) continue;
+      candidates.push_back(fit);
+    }
+  }
+  return candidates;
+}
+
 }  // namespace
 
 const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
@@ -142,51 +184,21 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   } else {
     result->up_C = EstimateUp(samples);
   }
-  const Eigen::Vector3f up = result->up_C;
   const float cos_tilt = std::cos(static_cast<float>(max_tilt_deg_) * kDegToRad);
-
-  // Height histogram (1 cm bins) of the up-facing samples; its peaks are candidate planes.
-  std::vector<const Sample*> facing;
-  float h_min = 1e9f, h_max = -1e9f;
-  for (const auto& s : samples) {
-    if (s.n_C.dot(up) < cos_tilt) continue;
-    facing.push_back(&s);
-    const float height = up.dot(s.p_C);
-    h_min = std::min(h_min, height);
-    h_max = std::max(h_max, height);
-  }
   std::vector<PlaneFit> candidates;
-  const size_t min_samples = 30;
-  if (facing.size() >= min_samples) {
-    const int bins = static_cast<int>((h_max - h_min) / 0.01f) + 1;
-    std::vector<int> hist(bins, 0);
-    for (const Sample* s : facing) ++hist[static_cast<int>((up.dot(s->p_C) - h_min) / 0.01f)];
-    std::vector<int> smooth(bins, 0);
-    for (int b = 0; b < bins; ++b) {
-      smooth[b] = 2 * hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
-    }
-    for (int round = 0; round < 2 * max_planes_; ++round) {
-      const int peak = static_cast<int>(std::max_element(smooth.begin(), smooth.end()) -
-                                        smooth.begin());
-      if (smooth[peak] < static_cast<int>(4 * min_samples)) break;
-      for (int b = std::max(0, peak - 3); b <= std::min(bins - 1, peak + 3); ++b) smooth[b] = 0;
-      const float center = h_min + (static_cast<float>(peak) + 0.5f) * 0.01f;
-      std::vector<Eigen::Vector3f> members;
-      for (const Sample* s : facing) {
-        if (std::abs(up.dot(s->p_C) - center) < 0.02f) members.push_back(s->p_C);
-      }
-      if (members.size() < min_samples) continue;
-      PlaneFit fit = FitPlane(members, up);
-      if (fit.normal_C.dot(up) < cos_tilt) continue;
-      candidates.push_back(fit);
-    }
+  // An estimated up is refined once by the normal of the best candidate plane.
+  for (int round = 0; round < (result->up_from_pose ? 1 : 2); ++round) {
+    candidates = FindCandidates(samples, result->up_C, cos_tilt, 2 * max_planes_);
+    if (candidates.empty() || result->up_from_pose) break;
+    result->up_C = candidates.front().normal_C;
   }
+  const Eigen::Vector3f up = result->up_C;
+
   if (context.ShouldStop()) return Cancelled("SupportPlanes: told to stop");
 
   // Label every pixel with the first candidate plane it lies on.
   const int gw = (w + step - 1) / step, gh = (h + step - 1) / step;
   std::vector<int8_t> label(static_cast<size_t>(w) * h, -1);
-  const float cos_loose = std::cos(35.f * kDegToRad);
   const float base = static_cast<float>(inlier_distance_m_);
   for (size_t i = 0; i < label.size() && !candidates.empty(); ++i) {
     const Eigen::Vector3f& p = pts[i];
@@ -194,8 +206,6 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     const float thr = base * (0.5f + 0.5f * p.z() * p.z());
     for (size_t c = 0; c < candidates.size(); ++c) {
       if (std::abs(candidates[c].normal_C.dot(p) + candidates[c].offset_m) < thr) {
-        const Eigen::Vector3f& n = nrm[i];
-        if (n.z() == n.z() && n.dot(candidates[c].normal_C) < cos_loose) break;
         label[i] = static_cast<int8_t>(c);
         break;
       }
@@ -223,7 +233,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   std::vector<SupportPlane> planes;
   for (int root = 0; root < gw * gh; ++root) {
     const auto& cells = region_cells[root];
-    if (cells.size() < min_samples) continue;
+    if (cells.size() < kMinSamples) continue;
     std::vector<Eigen::Vector3f> members;
     members.reserve(cells.size());
     for (int c : cells) {

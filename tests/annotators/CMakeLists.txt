@@ -1,3 +1,5 @@
 # Tests of annotators/, one target per group.
 sherlock_test(preprocessing_test SOURCES preprocessing/organized_normals_test.cc
               LIBS sherlock::annotators)
+sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
+              LIBS sherlock::annotators)
