@@ -132,7 +132,7 @@ Frame MakeFrame(const Scene& scene, const Eigen::Isometry3d& X_WC, CleanRender r
     frame.depth_m = std::move(render.depth_m);
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (size_t i = 0; i < frame.depth_m.size(); ++i) {
-      if ((render.flags[i] & kPixelTransparent) != 0) frame.depth_m[i] = nan;
+      if ((render.flags[i] & (kPixelTransparent | kPixelMixed)) != 0) frame.depth_m[i] = nan;
     }
   }
   frame.rgb = std::move(render.rgb);
@@ -170,11 +170,10 @@ Frame SceneRenderer::Render(const Scene& scene, const Eigen::Isometry3d& X_WC, u
 }
 
 Frame SceneRenderer::RenderBlurred(const Scene& scene,
-                                   std::span<const Eigen::Isometry3d> X_WC_subframes,
-                                   uint64_t seed, const RenderOptions& options) {
+                                   std::span<const Eigen::Isometry3d> X_WC_subframes, uint64_t seed,
+                                   const RenderOptions& options) {
   const std::vector<Primitive> primitives = scene.Primitives();
-  CleanRender last =
-      RenderClean(primitives, X_WC_subframes.back().cast<float>(), scene.intrinsics);
+  CleanRender last = RenderClean(primitives, X_WC_subframes.back().cast<float>(), scene.intrinsics);
   if (X_WC_subframes.size() > 1) {
     std::vector<uint32_t> sum(3 * last.rgb.size(), 0);
     const auto accumulate = [&](const RgbImage& rgb) {

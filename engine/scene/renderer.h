@@ -22,7 +22,9 @@ struct CleanRender {
 };
 
 struct RenderOptions {
-  bool sensor_noise = true;  // Default true: apply `kinect`; false gives the clean depth.
+  /// Default true: apply `kinect`. False gives the clean depth, still without depth inside
+  /// transparent outlines and where motion blur mixed surfaces.
+  bool sensor_noise = true;
   KinectModel kinect;
 };
 

@@ -39,29 +39,26 @@ void AddObjectPrimitives(const SceneObject& o, std::vector<Primitive>* out) {
       break;
     case ObjectKind::kBowl:
     case ObjectKind::kGlass:
-      out->push_back(
-          MakePrimitive(PrimitiveKind::kOpenCylinder, o.X_WO, round, o.albedo, o.label));
+      out->push_back(MakePrimitive(PrimitiveKind::kOpenCylinder, o.X_WO, round, o.albedo, o.label));
       if (o.kind == ObjectKind::kGlass) out->back().surface = Surface::kTransparent;
       break;
     case ObjectKind::kCup: {
-      out->push_back(
-          MakePrimitive(PrimitiveKind::kOpenCylinder, o.X_WO, round, o.albedo, o.label));
+      out->push_back(MakePrimitive(PrimitiveKind::kOpenCylinder, o.X_WO, round, o.albedo, o.label));
       // The handle: a block on the +x side, half the cup's height, 2 cm out from the wall.
-      out->push_back(MakePrimitive(PrimitiveKind::kBox,
-                                   Offset(o.X_WO, {r + 0.01, 0, 0.05 * hz}),
+      out->push_back(MakePrimitive(PrimitiveKind::kBox, Offset(o.X_WO, {r + 0.01, 0, 0.05 * hz}),
                                    {0.012, 0.007, 0.45 * hz}, o.albedo, o.label));
       break;
     }
     case ObjectKind::kBottle: {
       // Body 65% of the height, neck 23%, cap 12%.
       const double h = o.extent_m.z();
-      out->push_back(MakePrimitive(PrimitiveKind::kCylinder, Offset(o.X_WO, {0, 0, -hz + 0.325 * h}),
-                                   {r, r, 0.325 * h}, o.albedo, o.label));
+      out->push_back(MakePrimitive(PrimitiveKind::kCylinder,
+                                   Offset(o.X_WO, {0, 0, -hz + 0.325 * h}), {r, r, 0.325 * h},
+                                   o.albedo, o.label));
       out->push_back(MakePrimitive(PrimitiveKind::kCylinder,
                                    Offset(o.X_WO, {0, 0, -hz + 0.765 * h}),
                                    {0.4 * r, 0.4 * r, 0.115 * h}, o.albedo, o.label));
-      out->push_back(MakePrimitive(PrimitiveKind::kCylinder,
-                                   Offset(o.X_WO, {0, 0, -hz + 0.94 * h}),
+      out->push_back(MakePrimitive(PrimitiveKind::kCylinder, Offset(o.X_WO, {0, 0, -hz + 0.94 * h}),
                                    {0.5 * r, 0.5 * r, 0.06 * h}, o.cap_albedo, o.label));
       break;
     }
@@ -123,8 +120,8 @@ Status Scene::Apply(const SceneEvent& event) {
     o->X_WO.translation().y() = event.position_W.y();
   }
   if (event.has_yaw) {
-    o->X_WO.linear() =
-        Eigen::AngleAxisd(event.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    o->X_WO.linear() = Eigen::AngleAxisd(event.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ())
+                           .toRotationMatrix();
   }
   switch (event.action) {
     case SceneEventAction::kPlace:

@@ -77,7 +77,8 @@ Rgb8 Color(const YAML::Node& node, const std::string& key, const std::string& wh
 
 Eigen::Isometry3d Pose(double x, double y, double z, double yaw_deg) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.linear() =
+      Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(x, y, z);
   return X;
 }
@@ -127,8 +128,8 @@ class Builder {
   }
 
   void AddFurniture(const std::string& class_name, const std::string& color_word,
-                    const Eigen::Vector3d& center_W, const Eigen::Vector3d& extent_m,
-                    bool labelled, Texture texture = Texture::kSolid) {
+                    const Eigen::Vector3d& center_W, const Eigen::Vector3d& extent_m, bool labelled,
+                    Texture texture = Texture::kSolid) {
     SceneFurniture f;
     f.class_name = class_name;
     f.color_word = color_word;
@@ -206,8 +207,8 @@ class Builder {
       Fail(where, "'floors' must be a list of heights in metres");
     }
     const double top = floors[floors.size() - 1].as<double>() + 0.4;
-    AddFurniture("ShelfBack", color, {c.x(), c.y() + size.y() / 2, top / 2},
-                 {size.x(), 0.02, top}, false);
+    AddFurniture("ShelfBack", color, {c.x(), c.y() + size.y() / 2, top / 2}, {size.x(), 0.02, top},
+                 false);
     for (double side : {-1.0, 1.0}) {
       AddFurniture("ShelfSide", color, {c.x() + side * size.x() / 2, c.y(), top / 2},
                    {0.02, size.y(), top}, false);
@@ -236,10 +237,10 @@ class Builder {
 
   ObjectKind Kind(const std::string& kind, const std::string& where) {
     static const std::map<std::string, ObjectKind> kinds{
-        {"box", ObjectKind::kBox},     {"cylinder", ObjectKind::kCylinder},
+        {"box", ObjectKind::kBox},       {"cylinder", ObjectKind::kCylinder},
         {"bottle", ObjectKind::kBottle}, {"cup", ObjectKind::kCup},
-        {"bowl", ObjectKind::kBowl},   {"plate", ObjectKind::kPlate},
-        {"flat", ObjectKind::kFlat},   {"glass", ObjectKind::kGlass}};
+        {"bowl", ObjectKind::kBowl},     {"plate", ObjectKind::kPlate},
+        {"flat", ObjectKind::kFlat},     {"glass", ObjectKind::kGlass}};
     auto it = kinds.find(kind);
     if (it == kinds.end()) {
       Fail(where, "unknown kind '" + kind +
@@ -339,7 +340,8 @@ class Builder {
           {"move", SceneEventAction::kMove},
           {"pick", SceneEventAction::kPick}};
       auto a = actions.find(action);
-      if (a == actions.end()) Fail(w, "unknown action '" + action + "' (known: place, remove, move, pick)");
+      if (a == actions.end())
+        Fail(w, "unknown action '" + action + "' (known: place, remove, move, pick)");
       ev.action = a->second;
       ev.object_id = Text(events[i], "object", w);
       if (scene_.FindObject(ev.object_id) == nullptr) {
@@ -367,7 +369,7 @@ class Builder {
 
   std::string origin_;
   Scene scene_;
-  std::string first_surface_;  // where objects without `on:` stand
+  std::string first_surface_;               // where objects without `on:` stand
   std::map<std::string, double> surfaces_;  // support surface name -> its height (world z)
   int furniture_labels_ = 0;
 };
