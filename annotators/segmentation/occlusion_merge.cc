@@ -12,6 +12,7 @@ namespace {
 constexpr float kInFrontMargin_m = 0.02f;     // the occluder is at least this much nearer
 constexpr float kEdgeDepthAgreement_m = 0.06f;
 constexpr float kTopHeightAgreement_m = 0.04f;
+constexpr float kTopHeightClose_m = 0.015f;   // tops this close need no colour agreement
 constexpr float kColourAgreement = 70.f;      // Euclidean distance of mean RGB, 0..255
 constexpr float kMaxGap_m = 0.3f;
 constexpr double kMinRowShare = 0.4;
@@ -42,7 +43,7 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const
         ++behind;
       }
     }
-    if (front > 0 && behind <= front / 10) ++split;
+    if (front > 0 && 3 * behind <= front) ++split;
   }
   return checked > 0 && split >= kMinRows && split >= kMinRowShare * checked;
 }
@@ -99,8 +100,14 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
         if (left.centroid_C.x() / left.centroid_C.z() >= right.centroid_C.x() / right.centroid_C.z()) {
           continue;
         }
-        if (std::abs(left.top_height_m - right.top_height_m) > kTopHeightAgreement_m) continue;
-        if ((left.mean_rgb - right.mean_rgb).norm() > kColourAgreement) continue;
+        // Printed boxes show different colours either side of an occluder, so colour is only
+        // asked for when the tops agree loosely.
+        const float top_difference = std::abs(left.top_height_m - right.top_height_m);
+        if (top_difference > kTopHeightAgreement_m) continue;
+        if (top_difference > kTopHeightClose_m &&
+            (left.mean_rgb - right.mean_rgb).norm() > kColourAgreement) {
+          continue;
+        }
         if (!SplitByOccluder(cloud, left, right)) continue;
         const size_t na = left.pixels.size(), nb = right.pixels.size();
         left.pixels.insert(left.pixels.end(), right.pixels.begin(), right.pixels.end());
