@@ -6,6 +6,11 @@ set(SHERLOCK_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH 
 file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc)
 sherlock_library(server SOURCES ${server_sources})
 target_link_libraries(sherlock_server PUBLIC sherlock::engine sherlock::annotators sherlock::kb)
+
+# The DDS side of sherlockd: query service, answer streaming, world and health publishing.
+file(GLOB service_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cc)
+sherlock_library(service SOURCES ${service_sources})
+target_link_libraries(sherlock_service PUBLIC sherlock::base sherlock::dds Threads::Threads)
 target_compile_definitions(sherlock_server PRIVATE
   SHERLOCK_CONFIG_DIR="${SHERLOCK_CONFIG_DIR}" SHERLOCK_DEFAULT_DATA_DIR="${SHERLOCK_DEFAULT_DATA_DIR}")
 

@@ -1,0 +1,60 @@
+#include "client/dds/participant.h"
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+
+#include "client/dds/dds_status.h"
+
+namespace sherlock::dds {
+
+std::string LoopbackConfigXml(const std::string& extra) {
+  return "<CycloneDDS><Domain id=\"any\">"
+         "<General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+         "<AllowMulticast>false</AllowMulticast></General>"
+         "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+         "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
+         "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+         "<Internal><NackDelay>1ms</NackDelay><PreEmptiveAckDelay>1ms</PreEmptiveAckDelay>"
+         "<HeartbeatInterval min=\"1ms\" minsched=\"5ms\">20ms</HeartbeatInterval></Internal>" +
+         extra + "</Domain></CycloneDDS>";
+}
+
+std::string LargeSampleConfigXml() {
+  return LoopbackConfigXml(
+      "<General><MaxMessageSize>65000B</MaxMessageSize><FragmentSize>64000B</FragmentSize>"
+      "</General><Internal><SocketReceiveBufferSize min=\"4MB\"/></Internal>");
+}
+
+Result<Entity> CreateParticipant(uint32_t domain_id, const std::string& config_xml) {
+  // A domain is configured once per process; its handle lives as long as the process so that
+  // participants made later share it.
+  static std::mutex mu;
+  static std::map<uint32_t, dds_entity_t>* domains = new std::map<uint32_t, dds_entity_t>();
+  {
+    std::lock_guard lock(mu);
+    if (domains->count(domain_id) == 0) {
+      const std::string xml = config_xml.empty() ? LoopbackConfigXml() : config_xml;
+      const dds_entity_t domain = dds_create_domain(domain_id, xml.c_str());
+      if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+        return FromDds(domain, "configure DDS domain " + std::to_string(domain_id));
+      }
+      (*domains)[domain_id] = domain;  // PRECONDITION_NOT_MET: made elsewhere, use as it is
+    }
+  }
+  const dds_entity_t participant = dds_create_participant(domain_id, nullptr, nullptr);
+  if (participant < 0) {
+    return FromDds(participant, "create DDS participant on domain " + std::to_string(domain_id));
+  }
+  return Entity(participant);
+}
+
+uint32_t DomainFromEnvironment(uint32_t fallback) {
+  const char* text = std::getenv("SHERLOCK_DDS_DOMAIN");
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(text, &end, 10);
+  return (*end == '\0' && v < 230) ? static_cast<uint32_t>(v) : fallback;
+}
+
+}  // namespace sherlock::dds

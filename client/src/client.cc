@@ -1,0 +1,280 @@
+#include "sherlock/client.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <future>
+#include <map>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "client/dds/dds_status.h"
+#include "client/dds/participant.h"
+#include "client/dds/topics.h"
+#include "client/dds/wire_text.h"
+#include "client/src/answer_conversion.h"
+#include "sherlock.h"  // generated from idl/sherlock.idl
+
+namespace sherlock::client {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kDeadlineExceeded = 6;  // sherlock::StatusCode::kDeadlineExceeded
+constexpr int kInvalidArgument = 1;
+constexpr int kUnavailable = 9;
+
+std::string MakeClientId() {
+  static std::atomic<int> counter{0};
+  char host[64] = "host";
+  gethostname(host, sizeof(host) - 1);
+  std::random_device rd;
+  char id[160];
+  std::snprintf(id, sizeof(id), "%s-%d-%d-%08x", host, static_cast<int>(getpid()), counter++, rd());
+  return id;
+}
+
+struct Pending {
+  std::function<void(const ObjectAnswer&)> on_object;
+  std::function<void(const QueryResult&)> on_done;
+  QueryResult result;
+  Clock::time_point deadline;
+  std::chrono::milliseconds timeout{0};
+};
+
+}  // namespace
+
+std::optional<std::string> ObjectAnswer::Value(const std::string& name) const {
+  for (const auto& a : annotations) {
+    if (a.name == name) return a.value;
+  }
+  for (const auto& a : inspected) {
+    if (a.name == name) return a.value;
+  }
+  return std::nullopt;
+}
+
+struct Client::Impl {
+  std::string client_id;
+  dds::Entity participant;
+  dds::Entity query_topic, answer_topic;
+  dds::Endpoint query_writer, answer_reader;
+  dds::Entity waitset, guard, read_condition;
+  std::thread reader_thread;
+  std::atomic<bool> stopping{false};
+  std::atomic<uint64_t> next_query_id{1};
+  std::mutex mu;
+  std::map<uint64_t, Pending> pending;
+
+  void ReadLoop();
+  void Deliver(const sherlock_wire_Answer& answer);
+  void ExpireOverdue();
+};
+
+void Client::Impl::Deliver(const sherlock_wire_Answer& answer) {
+  std::function<void(const ObjectAnswer&)> on_object;
+  std::function<void(const QueryResult&)> on_done;
+  std::optional<ObjectAnswer> object;
+  QueryResult done;
+  {
+    std::lock_guard lock(mu);
+    auto it = pending.find(answer.query_id);
+    if (it == pending.end()) return;  // a late answer to a query that timed out
+    if (answer.object._length > 0) {
+      object = internal::FromWire(answer.object._buffer[0]);
+      it->second.result.objects.push_back(*object);
+      on_object = it->second.on_object;
+    }
+    if (answer.final_answer) {
+      it->second.result.status_code = answer.status_code;
+      it->second.result.status_message = answer.status_message;
+      done = std::move(it->second.result);
+      on_done = std::move(it->second.on_done);
+      pending.erase(it);
+    }
+  }
+  if (object && on_object) on_object(*object);
+  if (on_done) on_done(done);
+}
+
+void Client::Impl::ExpireOverdue() {
+  std::vector<std::pair<std::function<void(const QueryResult&)>, QueryResult>> expired;
+  {
+    std::lock_guard lock(mu);
+    const auto now = Clock::now();
+    for (auto it = pending.begin(); it != pending.end();) {
+      if (now < it->second.deadline) {
+        ++it;
+        continue;
+      }
+      QueryResult r = std::move(it->second.result);
+      r.status_code = kDeadlineExceeded;
+      r.status_message = "no final answer from sherlockd within " +
+                         std::to_string(it->second.timeout.count()) + " ms";
+      expired.emplace_back(std::move(it->second.on_done), std::move(r));
+      it = pending.erase(it);
+    }
+  }
+  for (auto& [on_done, r] : expired) {
+    if (on_done) on_done(r);
+  }
+}
+
+void Client::Impl::ReadLoop() {
+  constexpr int kBatch = 32;
+  while (!stopping) {
+    dds_attach_t triggered[2];
+    dds_waitset_wait(waitset.get(), triggered, 2, DDS_MSECS(20));
+    if (stopping) break;
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    while (true) {
+      const dds_return_t n = dds_take(answer_reader.get(), samples, infos, kBatch, kBatch);
+      if (n <= 0) break;
+      for (int i = 0; i < n; ++i) {
+        if (infos[i].valid_data) Deliver(*static_cast<const sherlock_wire_Answer*>(samples[i]));
+      }
+      dds_return_loan(answer_reader.get(), samples, n);
+      samples[0] = nullptr;
+    }
+    ExpireOverdue();
+  }
+}
+
+Client::Client(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Client::~Client() {
+  impl_->stopping = true;
+  dds_set_guardcondition(impl_->guard.get(), true);
+  if (impl_->reader_thread.joinable()) impl_->reader_thread.join();
+  // Deleting the participant first lets the daemon notice at once (DDS-NOTES.md).
+  impl_->participant.Reset();
+}
+
+const std::string& Client::client_id() const { return impl_->client_id; }
+
+Expected<std::unique_ptr<Client>> Client::Connect(const ClientOptions& options) {
+  auto impl = std::make_unique<Impl>();
+  impl->client_id = options.client_id.empty() ? MakeClientId() : options.client_id;
+  const uint32_t domain = options.domain_id.value_or(dds::DomainFromEnvironment(0));
+  auto fail = [](const Status& s) -> Expected<std::unique_ptr<Client>> {
+    return Error{static_cast<int>(s.code()), s.message()};
+  };
+  auto participant = dds::CreateParticipant(domain, options.dds_config_xml);
+  if (!participant.ok()) return fail(participant.status());
+  impl->participant = std::move(participant).value();
+  const dds_entity_t p = impl->participant.get();
+  auto qt = dds::CreateTopic(p, &sherlock_wire_Query_desc, dds::kQueryTopic);
+  if (!qt.ok()) return fail(qt.status());
+  impl->query_topic = std::move(qt).value();
+  auto at = dds::CreateTopic(p, &sherlock_wire_Answer_desc, dds::kAnswerTopic);
+  if (!at.ok()) return fail(at.status());
+  impl->answer_topic = std::move(at).value();
+  auto qw = dds::CreateWriter(p, impl->query_topic.get(), dds::TopicKind::kQuery);
+  if (!qw.ok()) return fail(qw.status());
+  impl->query_writer = std::move(qw).value();
+  auto ar = dds::CreateReader(p, impl->answer_topic.get(), dds::TopicKind::kAnswer,
+                              dds::ClientPartition(impl->client_id));
+  if (!ar.ok()) return fail(ar.status());
+  impl->answer_reader = std::move(ar).value();
+
+  // Wait, on the writer's matched status (never a sleep), until a daemon's query reader is seen.
+  dds_set_status_mask(impl->query_writer.get(), DDS_PUBLICATION_MATCHED_STATUS);
+  dds::Entity discovery_ws(dds_create_waitset(p));
+  dds_waitset_attach(discovery_ws.get(), impl->query_writer.get(), 0);
+  const auto give_up = Clock::now() + options.discovery_timeout;
+  while (true) {
+    dds_publication_matched_status_t st;
+    dds_get_publication_matched_status(impl->query_writer.get(), &st);
+    if (st.current_count > 0) break;
+    const auto left = give_up - Clock::now();
+    if (left <= Clock::duration::zero()) {
+      return Error{kUnavailable, "no sherlockd found on DDS domain " + std::to_string(domain) +
+                                     " within " +
+                                     std::to_string(options.discovery_timeout.count()) + " ms"};
+    }
+    dds_waitset_wait(discovery_ws.get(), nullptr, 0,
+                     std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
+  }
+
+  impl->waitset = dds::Entity(dds_create_waitset(p));
+  impl->guard = dds::Entity(dds_create_guardcondition(p));
+  impl->read_condition =
+      dds::Entity(dds_create_readcondition(impl->answer_reader.get(), DDS_ANY_STATE));
+  dds_waitset_attach(impl->waitset.get(), impl->guard.get(), 0);
+  dds_waitset_attach(impl->waitset.get(), impl->read_condition.get(), 1);
+  Impl* raw = impl.get();
+  impl->reader_thread = std::thread([raw] { raw->ReadLoop(); });
+  return std::unique_ptr<Client>(new Client(std::move(impl)));
+}
+
+std::uint64_t Client::QueryAsync(const std::string& text,
+                                 std::function<void(const ObjectAnswer&)> on_object,
+                                 std::function<void(const QueryResult&)> on_done,
+                                 std::chrono::milliseconds timeout) {
+  const uint64_t id = impl_->next_query_id++;
+  if (text.size() > sherlock_wire_kMaxQueryText) {
+    QueryResult r;
+    r.query_id = id;
+    r.status_code = kInvalidArgument;
+    r.status_message = "query is " + std::to_string(text.size()) + " bytes; at most " +
+                       std::to_string(sherlock_wire_kMaxQueryText) + " are allowed";
+    if (on_done) on_done(r);
+    return id;
+  }
+  {
+    std::lock_guard lock(impl_->mu);
+    Pending& p = impl_->pending[id];
+    p.on_object = std::move(on_object);
+    p.on_done = std::move(on_done);
+    p.result.query_id = id;
+    p.timeout = timeout;
+    p.deadline = Clock::now() + timeout;
+  }
+  auto q = std::make_unique<sherlock_wire_Query>();
+  q->protocol_version = sherlock_wire_kProtocolVersion;
+  dds::CopyText(q->client_id, impl_->client_id);
+  q->query_id = id;
+  dds::CopyText(q->text, text);
+  q->deadline_ms = static_cast<uint32_t>(timeout.count());
+  const dds_return_t rc = dds_write(impl_->query_writer.get(), q.get());
+  if (rc < 0) {
+    std::function<void(const QueryResult&)> done;
+    QueryResult r;
+    {
+      std::lock_guard lock(impl_->mu);
+      auto it = impl_->pending.find(id);
+      if (it != impl_->pending.end()) {
+        done = std::move(it->second.on_done);
+        r = std::move(it->second.result);
+        impl_->pending.erase(it);
+      }
+    }
+    const Status s = dds::FromDds(rc, "send query");
+    r.status_code = static_cast<int>(s.code());
+    r.status_message = s.message();
+    if (done) done(r);
+  }
+  return id;
+}
+
+QueryResult Client::Query(const std::string& text, std::chrono::milliseconds timeout) {
+  auto promise = std::make_shared<std::promise<QueryResult>>();
+  auto future = promise->get_future();
+  QueryAsync(
+      text, nullptr, [promise](const QueryResult& r) { promise->set_value(r); }, timeout);
+  return future.get();
+}
+
+QueryResult Client::Detect(const std::string& description, std::chrono::milliseconds timeout) {
+  return Query("(detect " + description + ")", timeout);
+}
+
+QueryResult Client::Inspect(const std::string& object_id, const std::vector<std::string>& keywords,
+                            std::chrono::milliseconds timeout) {
+  std::string text = "(inspect #" + object_id;
+  for (const auto& k : keywords) text += " :" + k;
+  return Query(text + ")", timeout);
+}
+
+}  // namespace sherlock::client

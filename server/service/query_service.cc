@@ -1,0 +1,213 @@
+#include "server/service/query_service.h"
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "client/dds/participant.h"
+#include "client/dds/topics.h"
+#include "server/service/client_writers.h"
+#include "server/service/dds_answer_sink.h"
+#include "sherlock.h"  // generated from idl/sherlock.idl
+
+namespace sherlock {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Job {
+  IncomingQuery query;
+  dds_instance_handle_t publication = 0;
+};
+
+}  // namespace
+
+struct QueryService::Impl {
+  QueryServiceOptions options;
+  QueryHandler* handler = nullptr;
+  dds::Entity participant, query_topic, answer_topic;
+  dds::Endpoint query_reader;
+  dds::Entity waitset, guard, read_condition;
+  std::unique_ptr<ClientWriters> writers;
+
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<Job> queue;
+  bool stopping = false;
+  std::thread listener;
+  std::vector<std::thread> workers;
+
+  std::atomic<uint64_t> received{0}, answered{0}, busy{0}, unmatched{0};
+
+  void Listen();
+  void Work();
+  // Answers `job` with `status` and no objects, without the handler (busy, bad version, ...).
+  void Refuse(const Job& job, const Status& status);
+  void Answer(const Job& job);
+};
+
+void QueryService::Impl::Refuse(const Job& job, const Status& status) {
+  auto w = writers->Get(job.query.client_id);
+  if (!w.ok()) return;
+  const bool matched = writers->WaitForRequester(**w, job.publication,
+                                                 Clock::now() + std::chrono::milliseconds(200));
+  if (!matched) ++unmatched;
+  DdsAnswerSink sink(*w, job.query, matched);
+  sink.Finish(status);
+}
+
+void QueryService::Impl::Answer(const Job& job) {
+  auto w = writers->Get(job.query.client_id);
+  if (!w.ok()) return;
+  const bool matched = writers->WaitForRequester(
+      **w, job.publication, Clock::now() + std::chrono::milliseconds(options.match_timeout_ms));
+  if (!matched) ++unmatched;
+  DdsAnswerSink sink(*w, job.query, matched);
+  if (!matched) return;  // the client never showed its answer reader: nobody to answer
+  if (Clock::now() > job.query.deadline) {
+    sink.Finish(DeadlineExceeded("the query's deadline passed while it waited for a worker"));
+  } else {
+    handler->Handle(job.query, sink);
+  }
+  ++answered;
+}
+
+void QueryService::Impl::Listen() {
+  constexpr int kBatch = 32;
+  auto last_gc = Clock::now();
+  while (true) {
+    dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(100));
+    {
+      std::lock_guard lock(mu);
+      if (stopping) return;
+    }
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    while (true) {
+      const dds_return_t n = dds_take(query_reader.get(), samples, infos, kBatch, kBatch);
+      if (n <= 0) break;
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        const auto& q = *static_cast<const sherlock_wire_Query*>(samples[i]);
+        ++received;
+        Job job;
+        job.query.client_id = q.client_id;
+        job.query.query_id = q.query_id;
+        job.query.text = q.text;
+        const uint32_t ms = q.deadline_ms ? q.deadline_ms : options.default_deadline_ms;
+        job.query.deadline = Clock::now() + std::chrono::milliseconds(ms);
+        job.publication = infos[i].publication_handle;
+        if (job.query.client_id.empty()) continue;  // cannot be answered: no partition to reach
+        if (q.protocol_version != sherlock_wire_kProtocolVersion) {
+          Refuse(job, FailedPrecondition("protocol version " + std::to_string(q.protocol_version) +
+                                         " is not supported; this sherlockd speaks " +
+                                         std::to_string(sherlock_wire_kProtocolVersion)));
+          continue;
+        }
+        bool full = false;
+        {
+          std::lock_guard lock(mu);
+          full = queue.size() >= options.max_queued;
+          if (!full) queue.push_back(std::move(job));
+        }
+        if (full) {
+          ++busy;
+          Refuse(job, ResourceExhausted("busy: " + std::to_string(options.max_queued) +
+                                        " queries are waiting; try again later"));
+        } else {
+          cv.notify_one();
+        }
+      }
+      dds_return_loan(query_reader.get(), samples, n);
+      samples[0] = nullptr;
+    }
+    if (Clock::now() - last_gc > std::chrono::seconds(5)) {
+      writers->DropIdle(std::chrono::seconds(10));
+      last_gc = Clock::now();
+    }
+  }
+}
+
+void QueryService::Impl::Work() {
+  while (true) {
+    Job job;
+    {
+      std::unique_lock lock(mu);
+      cv.wait(lock, [this] { return stopping || !queue.empty(); });
+      if (queue.empty()) return;  // stopping, and nothing left
+      job = std::move(queue.front());
+      queue.pop_front();
+      if (stopping) {
+        lock.unlock();
+        Refuse(job, Cancelled("sherlockd is shutting down"));
+        continue;
+      }
+    }
+    Answer(job);
+  }
+}
+
+Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOptions& options,
+                                                           QueryHandler* handler) {
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->handler = handler;
+  SHERLOCK_ASSIGN_OR_RETURN(impl->participant,
+                            dds::CreateParticipant(options.domain_id, options.dds_config_xml));
+  const dds_entity_t p = impl->participant.get();
+  SHERLOCK_ASSIGN_OR_RETURN(impl->query_topic,
+                            dds::CreateTopic(p, &sherlock_wire_Query_desc, dds::kQueryTopic));
+  SHERLOCK_ASSIGN_OR_RETURN(impl->answer_topic,
+                            dds::CreateTopic(p, &sherlock_wire_Answer_desc, dds::kAnswerTopic));
+  SHERLOCK_ASSIGN_OR_RETURN(impl->query_reader,
+                            dds::CreateReader(p, impl->query_topic.get(), dds::TopicKind::kQuery));
+  impl->writers =
+      std::make_unique<ClientWriters>(p, impl->answer_topic.get(), impl->query_reader.get());
+  impl->waitset = dds::Entity(dds_create_waitset(p));
+  impl->guard = dds::Entity(dds_create_guardcondition(p));
+  impl->read_condition =
+      dds::Entity(dds_create_readcondition(impl->query_reader.get(), DDS_ANY_STATE));
+  dds_waitset_attach(impl->waitset.get(), impl->guard.get(), 0);
+  dds_waitset_attach(impl->waitset.get(), impl->read_condition.get(), 1);
+  Impl* raw = impl.get();
+  impl->listener = std::thread([raw] { raw->Listen(); });
+  for (int i = 0; i < std::max(1, options.workers); ++i) {
+    impl->workers.emplace_back([raw] { raw->Work(); });
+  }
+  return std::unique_ptr<QueryService>(new QueryService(std::move(impl)));
+}
+
+QueryService::QueryService(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+QueryService::~QueryService() {
+  {
+    std::lock_guard lock(impl_->mu);
+    impl_->stopping = true;
+  }
+  dds_set_guardcondition(impl_->guard.get(), true);
+  impl_->cv.notify_all();
+  impl_->listener.join();
+  for (auto& w : impl_->workers) w.join();
+  impl_->writers.reset();
+  impl_->participant.Reset();
+}
+
+QueryServiceStats QueryService::stats() const {
+  QueryServiceStats s;
+  s.received = impl_->received;
+  s.answered = impl_->answered;
+  s.busy = impl_->busy;
+  s.unmatched = impl_->unmatched;
+  {
+    std::lock_guard lock(impl_->mu);
+    s.queued = impl_->queue.size();
+  }
+  s.client_writers = impl_->writers->size();
+  return s;
+}
+
+int QueryService::participant() const { return impl_->participant.get(); }
+
+}  // namespace sherlock

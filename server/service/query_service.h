@@ -1,0 +1,58 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/base/result.h"
+#include "server/service/query_handler.h"
+
+namespace sherlock {
+
+struct QueryServiceOptions {
+  /// DDS domain. Default: 0.
+  uint32_t domain_id = 0;
+  /// Cyclone XML. Default: empty, meaning loopback only.
+  std::string dds_config_xml;
+  /// Threads answering queries. Default: 4.
+  int workers = 4;
+  /// Queries waiting for a worker; past this a query is answered "busy". Default: 256.
+  size_t max_queued = 256;
+  /// How long an answer waits for the client's answer reader to be discovered. Default: 2000 ms.
+  int match_timeout_ms = 2000;
+  /// Deadline of a query that gives none. Default: 5000 ms.
+  int default_deadline_ms = 5000;
+};
+
+/// Counters for health and tests.
+struct QueryServiceStats {
+  uint64_t received = 0;
+  uint64_t answered = 0;
+  uint64_t busy = 0;
+  uint64_t unmatched = 0;  // answers dropped because the client's reader never appeared
+  size_t queued = 0;
+  size_t client_writers = 0;
+};
+
+/// The DDS side of sherlockd's queries: takes Query samples, queues them (bounded), runs the
+/// handler on a worker pool and writes each client's answers only into that client's partition,
+/// after checking that the client's answer reader is matched (the request/reply race of
+/// DDS-NOTES.md). Thread-safety: Start/Stop from one thread; stats() from any.
+class QueryService {
+ public:
+  static Result<std::unique_ptr<QueryService>> Create(const QueryServiceOptions& options,
+                                                      QueryHandler* handler);
+  ~QueryService();  // stops: queued queries are answered "cancelled", DDS entities deleted
+
+  QueryServiceStats stats() const;
+  /// The participant, so the daemon's other endpoints share it.
+  int participant() const;
+
+ private:
+  struct Impl;
+  explicit QueryService(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sherlock

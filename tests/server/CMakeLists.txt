@@ -1,0 +1,2 @@
+sherlock_test(query_service_test SOURCES query_service_test.cc
+              LIBS sherlock::service sherlock::client Threads::Threads)
