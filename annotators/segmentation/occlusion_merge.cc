@@ -48,12 +48,26 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const
   return checked > 0 && split >= kMinRows && split >= kMinRowShare * checked;
 }
 
+// Recomputes centroid and row extents after a merge, keeping the support-relative figures.
+void RefreshPixelStats(const OrganizedCloud& cloud, ClusterPart& part) {
+  const ClusterPart saved = part;
+  ComputePartStats(cloud, nullptr, {}, part);
+  part.top_height_m = saved.top_height_m;
+  part.bottom_height_m = saved.bottom_height_m;
+  part.footprint_uv_m = saved.footprint_uv_m;
+  part.footprint_radius_m = saved.footprint_radius_m;
+  part.mean_rgb = saved.mean_rgb;
+  part.support = saved.support;
+}
+
 }  // namespace
 
 void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
                       const std::vector<SupportPlane>& planes, ClusterPart& part) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), colour = Eigen::Vector3d::Zero();
-  float top = -1e9f;
+  float top = -1e9f, bottom = 1e9f;
+  Eigen::Vector2d uv_sum = Eigen::Vector2d::Zero();
+  double uv_sq = 0.0;
   int row_min = cloud.height, row_max = -1;
   for (int32_t i : part.pixels) {
     row_min = std::min(row_min, i / cloud.width);
@@ -69,7 +83,14 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
   for (int32_t i : part.pixels) {
     const Eigen::Vector3f& p = cloud.points_C[i];
     sum += p.cast<double>();
-    if (plane != nullptr) top = std::max(top, plane->HeightOf(p));
+    if (plane != nullptr) {
+      const float height = plane->HeightOf(p);
+      top = std::max(top, height);
+      bottom = std::min(bottom, height);
+      const Eigen::Vector2d uv = plane->PlaneCoordinates(p).cast<double>();
+      uv_sum += uv;
+      uv_sq += uv.squaredNorm();
+    }
     if (rgb != nullptr) {
       const Rgb8& c = (*rgb)[i];
       colour += Eigen::Vector3d(c.r, c.g, c.b);
@@ -81,7 +102,14 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
   const double count = std::max<double>(1.0, static_cast<double>(part.pixels.size()));
   part.centroid_C = (sum / count).cast<float>();
   part.mean_rgb = (colour / count).cast<float>();
-  part.top_height_m = top;
+  if (plane != nullptr) {
+    part.top_height_m = top;
+    part.bottom_height_m = bottom;
+    const Eigen::Vector2d mean_uv = uv_sum / count;
+    part.footprint_uv_m = mean_uv.cast<float>();
+    part.footprint_radius_m =
+        static_cast<float>(std::sqrt(std::max(0.0, uv_sq / count - mean_uv.squaredNorm())));
+  }
 }
 
 void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
@@ -115,15 +143,8 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
         const float wa = static_cast<float>(na) / static_cast<float>(na + nb);
         left.mean_rgb = wa * left.mean_rgb + (1.f - wa) * right.mean_rgb;
         left.top_height_m = std::max(left.top_height_m, right.top_height_m);
-        // Row extents and centroid from the union.
-        std::vector<SupportPlane> no_planes;
-        const float top = left.top_height_m;
-        const Eigen::Vector3f colour = left.mean_rgb;
-        const int support = left.support;
-        ComputePartStats(cloud, nullptr, no_planes, left);
-        left.top_height_m = top;
-        left.mean_rgb = colour;
-        left.support = support;
+        left.bottom_height_m = std::min(left.bottom_height_m, right.bottom_height_m);
+        RefreshPixelStats(cloud, left);
         right.row_max = -1;
         merged = true;
       }
@@ -181,11 +202,33 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
   }
   for (size_t p = 0; p < parts.size(); ++p) {
     if (groups.Find(static_cast<int>(p)) != static_cast<int>(p) || parts[p].pixels.empty()) continue;
-    const float top = parts[p].top_height_m;
-    const Eigen::Vector3f colour = parts[p].mean_rgb;
-    ComputePartStats(cloud, nullptr, {}, parts[p]);
-    parts[p].top_height_m = top;
-    parts[p].mean_rgb = colour;
+    RefreshPixelStats(cloud, parts[p]);
+  }
+}
+
+void MergeSharedFootprints(const OrganizedCloud& cloud, float standing_m,
+                           std::vector<ClusterPart>& parts) {
+  for (size_t a = 0; a < parts.size(); ++a) {
+    for (size_t b = a + 1; b < parts.size(); ++b) {
+      ClusterPart& pa = parts[a];
+      ClusterPart& pb = parts[b];
+      if (pa.pixels.empty() || pb.pixels.empty() || pa.support != pb.support) continue;
+      if (pa.bottom_height_m > standing_m || pb.bottom_height_m > standing_m) continue;
+      const float radius = std::max(pa.footprint_radius_m, pb.footprint_radius_m);
+      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > 0.5f * radius) continue;
+      ClusterPart& keep = pa.pixels.size() >= pb.pixels.size() ? pa : pb;
+      ClusterPart& drop = pa.pixels.size() >= pb.pixels.size() ? pb : pa;
+      const float wk = static_cast<float>(keep.pixels.size());
+      const float wd = static_cast<float>(drop.pixels.size());
+      keep.mean_rgb = (wk * keep.mean_rgb + wd * drop.mean_rgb) / (wk + wd);
+      keep.footprint_uv_m = (wk * keep.footprint_uv_m + wd * drop.footprint_uv_m) / (wk + wd);
+      keep.top_height_m = std::max(keep.top_height_m, drop.top_height_m);
+      keep.bottom_height_m = std::min(keep.bottom_height_m, drop.bottom_height_m);
+      keep.pixels.insert(keep.pixels.end(), drop.pixels.begin(), drop.pixels.end());
+      drop.pixels.clear();
+      drop.row_max = -1;
+      RefreshPixelStats(cloud, keep);
+    }
   }
 }
 

@@ -16,6 +16,9 @@ struct ClusterPart {
   int support = -1;             // index into the planes view
   Eigen::Vector3f centroid_C = Eigen::Vector3f::Zero();
   float top_height_m = 0.f;     // highest point above the support
+  float bottom_height_m = 0.f;  // lowest point above the support
+  Eigen::Vector2f footprint_uv_m = Eigen::Vector2f::Zero();  // centroid in support coordinates
+  float footprint_radius_m = 0.f;  // RMS distance of the points from it, in the support plane
   Eigen::Vector3f mean_rgb = Eigen::Vector3f::Zero();  // 0..255
   int row_min = 0, row_max = -1;
   std::vector<int> min_x, max_x;  // per row from row_min, -1 when the row is empty
@@ -41,5 +44,11 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 /// `part_of_pixel` gives each pixel's index into `parts` (-1 for none) and is kept up to date.
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
                           std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts);
+
+/// Joins parts that both stand on the support (bottoms below `standing_m`) with footprints centred
+/// within half the larger footprint's radius of each other: the interior of a bowl and its front
+/// rim, cut by the depth jump at the rim. A stacked box never stands on the support, so it stays.
+void MergeSharedFootprints(const OrganizedCloud& cloud, float standing_m,
+                           std::vector<ClusterPart>& parts);
 
 }  // namespace sherlock
