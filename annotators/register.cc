@@ -1,8 +1,15 @@
 #include "annotators/register.h"
 
+#include "annotators/annotation/color_annotator.h"
+#include "annotators/annotation/geometry_annotator.h"
+#include "annotators/annotation/location_annotator.h"
+#include "annotators/annotation/shape_annotator.h"
+#include "annotators/filters/blur_score.h"
+#include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
 #include "annotators/preprocessing/organized_normals.h"
 #include "annotators/segmentation/organized_clusters.h"
+#include "annotators/segmentation/region_filter.h"
 #include "annotators/segmentation/support_planes.h"
 
 namespace sherlock {
@@ -12,6 +19,13 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<OrganizedNormalsAnnotator>();
   registry.Register<SupportPlanesAnnotator>();
   registry.Register<OrganizedClustersAnnotator>();
+  registry.Register<RegionFilterAnnotator>();
+  registry.Register<ColorAnnotator>();
+  registry.Register<GeometryAnnotator>();
+  registry.Register<ShapeAnnotator>();
+  registry.Register<LocationAnnotator>();
+  registry.Register<BlurScoreAnnotator>();
+  registry.Register<CameraMotionAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -17,6 +17,7 @@ constexpr float kColourAgreement = 70.f;      // Euclidean distance of mean RGB,
 constexpr float kMaxGap_m = 0.3f;
 constexpr double kMinRowShare = 0.4;
 constexpr int kMinRows = 3;
+constexpr float kFootprintShare = 0.8f;  // footprint centres closer than this share of the radius
 
 // Share of the rows both parts cover where `left` and `right` are separated by an occluder.
 bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const ClusterPart& right) {
@@ -206,16 +207,20 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
   }
 }
 
-void MergeSharedFootprints(const OrganizedCloud& cloud, float standing_m,
+void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts) {
   for (size_t a = 0; a < parts.size(); ++a) {
     for (size_t b = a + 1; b < parts.size(); ++b) {
       ClusterPart& pa = parts[a];
       ClusterPart& pb = parts[b];
       if (pa.pixels.empty() || pb.pixels.empty() || pa.support != pb.support) continue;
-      if (pa.bottom_height_m > standing_m || pb.bottom_height_m > standing_m) continue;
+      // Height ranges must overlap by `vertical_overlap_m`: a stacked box starts where the box
+      // below it ends, the inside of a bowl reaches below its rim.
+      const float overlap = std::min(pa.top_height_m, pb.top_height_m) -
+                            std::max(pa.bottom_height_m, pb.bottom_height_m);
+      if (overlap < vertical_overlap_m) continue;
       const float radius = std::max(pa.footprint_radius_m, pb.footprint_radius_m);
-      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > 0.5f * radius) continue;
+      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radius) continue;
       ClusterPart& keep = pa.pixels.size() >= pb.pixels.size() ? pa : pb;
       ClusterPart& drop = pa.pixels.size() >= pb.pixels.size() ? pb : pa;
       const float wk = static_cast<float>(keep.pixels.size());

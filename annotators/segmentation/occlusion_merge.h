@@ -45,10 +45,11 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
                           std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts);
 
-/// Joins parts that both stand on the support (bottoms below `standing_m`) with footprints centred
-/// within half the larger footprint's radius of each other: the interior of a bowl and its front
-/// rim, cut by the depth jump at the rim. A stacked box never stands on the support, so it stays.
-void MergeSharedFootprints(const OrganizedCloud& cloud, float standing_m,
+/// Joins parts whose footprints on the support share a centre (closer than 0.8 of the larger
+/// footprint's RMS radius) and whose height ranges overlap by `vertical_overlap_m`: the inside of
+/// a bowl and its front rim, cut by the depth jump at the rim. A stacked box starts where the box
+/// below it ends, so it stays apart.
+void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts);
 
 }  // namespace sherlock

@@ -231,7 +231,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     MergeCreaseFragments(*cloud, jump_1m, static_cast<size_t>(fragment_points_), part_of_pixel,
                          parts);
   }
-  if (merge_creases_) MergeSharedFootprints(*cloud, 0.03f, parts);
+  if (merge_creases_) MergeSharedFootprints(*cloud, 0.015f, parts);
   if (merge_occluded_) MergeOccludedParts(*cloud, static_cast<size_t>(min_points_), parts);
 
   for (auto& part : parts) {

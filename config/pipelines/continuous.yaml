@@ -7,3 +7,10 @@ annotators:
   - OrganizedNormals
   - SupportPlanes
   - OrganizedClusters
+  - Color
+  - Geometry
+  - Shape
+  - name: Location
+    params: {map: maps/robosherlock-kitchen.yaml}
+  - BlurScore
+  - CameraMotion

@@ -1,0 +1,112 @@
+#include "annotators/annotation/color_annotator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+
+namespace sherlock {
+namespace {
+
+constexpr int kHueBins = 8, kSatBins = 4, kValBins = 4;
+
+struct Hsv {
+  float h_deg, s, v;  // [0, 360), [0, 1], [0, 1]
+};
+
+Hsv ToHsv(const Rgb8& p) {
+  const float r = p.r / 255.f, g = p.g / 255.f, b = p.b / 255.f;
+  const float mx = std::max({r, g, b}), mn = std::min({r, g, b}), d = mx - mn;
+  float h = 0.f;
+  if (d > 0.f) {
+    if (mx == r) {
+      h = 60.f * std::fmod((g - b) / d, 6.f);
+    } else if (mx == g) {
+      h = 60.f * ((b - r) / d + 2.f);
+    } else {
+      h = 60.f * ((r - g) / d + 4.f);
+    }
+    if (h < 0.f) h += 360.f;
+  }
+  return {h, mx > 0.f ? d / mx : 0.f, mx};
+}
+
+std::vector<std::string> Domain() {
+  std::vector<std::string> out;
+  for (auto w : ColorAnnotator::kWords) out.emplace_back(w);
+  return out;
+}
+
+}  // namespace
+
+int ColorAnnotator::WordOf(const Rgb8& pixel) {
+  const Hsv c = ToHsv(pixel);
+  if (c.v < 0.2f) return 9;                  // black
+  if (c.s < 0.2f) return c.v > 0.75f ? 7 : 8;  // white : grey
+  if (c.h_deg >= 10.f && c.h_deg < 45.f && c.v < 0.6f) return 10;  // brown
+  if (c.h_deg < 12.f || c.h_deg >= 340.f) return 0;
+  if (c.h_deg < 45.f) return 1;
+  if (c.h_deg < 70.f) return 2;
+  if (c.h_deg < 160.f) return 3;
+  if (c.h_deg < 200.f) return 4;
+  if (c.h_deg < 260.f) return 5;
+  return 6;
+}
+
+const AnnotatorDescriptor& ColorAnnotator::Descriptor() {
+  static const AnnotatorDescriptor d{
+      .name = "Color",
+      .doc = "semantic colour (share of each colour word) and an HSV histogram per hypothesis",
+      .kind = AnnotatorKind::kAnnotator,
+      .per_hypothesis = true,
+      .input_views = {kRgbView},
+      .outputs = {{"SemanticColor", false, Domain()}, {"ColorHistogram", false, {}}},
+      .capabilities = {"color"},
+      .cost_ms = 0.5,
+  };
+  return d;
+}
+
+ColorAnnotator::ColorAnnotator(const ParameterMap& /*params*/) {}
+
+Status ColorAnnotator::Process(Cas& cas, const RunContext& context) {
+  const auto rgb = cas.View<RgbImage>(kRgbView);
+  if (rgb == nullptr) return FailedPrecondition("Color: no rgb view");
+  for (Hypothesis& hyp : cas.hypotheses()) {
+    if (context.ShouldStop()) return Cancelled("Color: told to stop");
+    std::array<double, kWords.size()> counts{};
+    std::vector<double> bins(kHueBins * kSatBins * kValBins, 0.0);
+    for (int32_t i : hyp.pixels()) {
+      if (i < 0 || static_cast<size_t>(i) >= rgb->size()) continue;
+      const Rgb8& p = (*rgb)[i];
+      counts[WordOf(p)] += 1.0;
+      const Hsv c = ToHsv(p);
+      const int hb = std::min(kHueBins - 1, static_cast<int>(c.h_deg / 360.f * kHueBins));
+      const int sb = std::min(kSatBins - 1, static_cast<int>(c.s * kSatBins));
+      const int vb = std::min(kValBins - 1, static_cast<int>(c.v * kValBins));
+      bins[(hb * kSatBins + sb) * kValBins + vb] += 1.0;
+    }
+    const double total = static_cast<double>(hyp.pixels().size());
+    if (total <= 0.0) continue;
+    SemanticColor color;
+    color.source = "Color";
+    size_t best = 0;
+    for (size_t w = 0; w < kWords.size(); ++w) {
+      color.shares[std::string(kWords[w])] = counts[w] / total;
+      if (counts[w] > counts[best]) best = w;
+    }
+    color.color = std::string(kWords[best]);
+    color.confidence = counts[best] / total;
+    ColorHistogram histogram;
+    histogram.source = "Color";
+    for (double& b : bins) b /= total;
+    histogram.bins = std::move(bins);
+    hyp.Add(std::move(color));
+    hyp.Add(std::move(histogram));
+  }
+  return Status::Ok();
+}
+
+}  // namespace sherlock

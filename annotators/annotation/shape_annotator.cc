@@ -1,0 +1,158 @@
+#include "annotators/annotation/shape_annotator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "annotators/common/support_of.h"
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
+
+namespace sherlock {
+namespace {
+
+constexpr size_t kMaxPoints = 400;
+
+bool Circle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
+            Eigen::Vector2f& center, float& radius) {
+  const float d = 2.f * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+  if (std::abs(d) < 1e-9f) return false;
+  const float a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
+  center = {(a2 * (b.y() - c.y()) + b2 * (c.y() - a.y()) + c2 * (a.y() - b.y())) / d,
+            (a2 * (c.x() - b.x()) + b2 * (a.x() - c.x()) + c2 * (b.x() - a.x())) / d};
+  radius = (a - center).norm();
+  return true;
+}
+
+// Best line by RANSAC among the points not yet `used`; marks its inliers used, returns their count.
+size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used, float inlier,
+                int iterations, std::mt19937& rng) {
+  std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
+  size_t best = 0;
+  Eigen::Vector2f best_p = Eigen::Vector2f::Zero(), best_n = Eigen::Vector2f::Zero();
+  for (int it = 0; it < iterations; ++it) {
+    const size_t i = pick(rng), j = pick(rng);
+    if (i == j || used[i] || used[j]) continue;
+    const Eigen::Vector2f dir = uv[j] - uv[i];
+    if (dir.norm() < 1e-4f) continue;
+    const Eigen::Vector2f n = Eigen::Vector2f(-dir.y(), dir.x()).normalized();
+    size_t count = 0;
+    for (size_t k = 0; k < uv.size(); ++k) {
+      count += (!used[k] && std::abs(n.dot(uv[k] - uv[i])) < inlier) ? 1 : 0;
+    }
+    if (count > best) best = count, best_p = uv[i], best_n = n;
+  }
+  for (size_t k = 0; k < uv.size() && best > 0; ++k) {
+    if (!used[k] && std::abs(best_n.dot(uv[k] - best_p)) < inlier) used[k] = 1;
+  }
+  return best;
+}
+
+}  // namespace
+
+ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vector2f>& uv,
+                                                   double inlier_m, int iterations,
+                                                   unsigned seed) {
+  Fits fits;
+  if (uv.size() < 10) return fits;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
+  const float inlier = static_cast<float>(inlier_m);
+  size_t best = 0;
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::Vector2f center;
+    float radius;
+    if (!Circle(uv[pick(rng)], uv[pick(rng)], uv[pick(rng)], center, radius)) continue;
+    if (radius < 0.01f || radius > 0.3f) continue;
+    size_t count = 0;
+    for (const auto& p : uv) count += std::abs((p - center).norm() - radius) < inlier ? 1 : 0;
+    if (count > best) best = count, fits.circle_radius_m = radius;
+  }
+  const double n = static_cast<double>(uv.size());
+  fits.circle = static_cast<double>(best) / n;
+  std::vector<char> used(uv.size(), 0);
+  const size_t first = BestLine(uv, used, inlier, iterations, rng);
+  const size_t second = BestLine(uv, used, inlier, iterations, rng);
+  fits.lines = static_cast<double>(first + second) / n;
+  return fits;
+}
+
+const AnnotatorDescriptor& ShapeAnnotator::Descriptor() {
+  static const AnnotatorDescriptor d{
+      .name = "Shape",
+      .doc = "primitive shape (box, round, flat) from RANSAC circle and line fits on the "
+             "projection onto the support",
+      .kind = AnnotatorKind::kAnnotator,
+      .per_hypothesis = true,
+      .input_views = {kCloudView, kNormalsView, kPlanesView},
+      .input_annotations = {"Geometry"},
+      .outputs = {{"Shape", false, {"box", "round", "flat"}}},
+      .capabilities = {"depth"},
+      .parameters = {{"flat_height_m", ParameterType::kDouble, 0.03,
+                      "objects lower than this (and than a fifth of their footprint) are flat"},
+                     {"inlier_m", ParameterType::kDouble, 0.004, "RANSAC inlier distance, metres"},
+                     {"round_margin", ParameterType::kDouble, 0.05,
+                      "share of points the circle must explain beyond the two lines"},
+                     {"iterations", ParameterType::kInt, int64_t{100}, "RANSAC iterations per fit"}},
+      .cost_ms = 1.0,
+  };
+  return d;
+}
+
+ShapeAnnotator::ShapeAnnotator(const ParameterMap& params)
+    : flat_height_m_(params.GetDouble("flat_height_m")),
+      inlier_m_(params.GetDouble("inlier_m")),
+      round_margin_(params.GetDouble("round_margin")),
+      iterations_(static_cast<int>(params.GetInt("iterations"))) {}
+
+Status ShapeAnnotator::Process(Cas& cas, const RunContext& context) {
+  const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  const auto normals = cas.View<NormalMap>(kNormalsView);
+  const auto planes = cas.View<SupportPlanes>(kPlanesView);
+  if (cloud == nullptr || normals == nullptr || planes == nullptr) {
+    return FailedPrecondition("Shape: needs the cloud, normals and planes views");
+  }
+  for (Hypothesis& hyp : cas.hypotheses()) {
+    if (context.ShouldStop()) return Cancelled("Shape: told to stop");
+    const Geometry* geometry = hyp.Get<Geometry>();
+    const SupportPlane* plane = SupportOf(hyp, *planes);
+    if (geometry == nullptr || plane == nullptr) continue;
+    Shape shape;
+    shape.source = "Shape";
+    const double height = geometry->extent_m.z();
+    const double footprint = std::max(geometry->extent_m.x(), geometry->extent_m.y());
+    if (height < flat_height_m_ && height < 0.2 * footprint) {
+      shape.shape = "flat";
+      shape.scores = {{"flat", 1.0}, {"box", 0.0}, {"round", 0.0}};
+      hyp.Add(std::move(shape));
+      continue;
+    }
+    std::vector<Eigen::Vector2f> sides;
+    const size_t stride = std::max<size_t>(1, hyp.pixels().size() / (4 * kMaxPoints));
+    for (size_t k = 0; k < hyp.pixels().size(); k += stride) {
+      const int32_t i = hyp.pixels()[k];
+      const Eigen::Vector3f& p = cloud->points_C[i];
+      const Eigen::Vector3f& n = normals->normals_C[i];
+      if (!OrganizedCloud::Valid(p) || n.z() != n.z() || std::abs(n.dot(plane->normal_C)) > 0.5f) {
+        continue;
+      }
+      sides.push_back(plane->PlaneCoordinates(p));
+    }
+    if (sides.size() > kMaxPoints) {
+      std::vector<Eigen::Vector2f> thinned;
+      const double step = static_cast<double>(sides.size()) / kMaxPoints;
+      for (size_t k = 0; k < kMaxPoints; ++k) thinned.push_back(sides[static_cast<size_t>(k * step)]);
+      sides.swap(thinned);
+    }
+    const Fits fits = FitPrimitives(sides, inlier_m_, iterations_, 1234u + hyp.id());
+    const bool plausible = fits.circle_radius_m < 0.75 * footprint + 0.01;
+    const bool round = plausible && fits.circle > fits.lines + round_margin_;
+    shape.shape = round ? "round" : "box";
+    shape.scores = {{"flat", 0.0}, {"box", fits.lines}, {"round", plausible ? fits.circle : 0.0}};
+    shape.confidence = std::clamp(0.5 + std::abs(fits.circle - fits.lines), 0.0, 1.0);
+    hyp.Add(std::move(shape));
+  }
+  return Status::Ok();
+}
+
+}  // namespace sherlock
