@@ -4,6 +4,7 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl.h>
 #include <google/protobuf/util/delimited_message_util.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,6 +15,7 @@ namespace sherlock {
 
 struct RecordingReader::File {
   int fd = -1;
+  int64_t size_bytes = 0;  // of the whole file, to tell its end from a damaged length prefix
   std::unique_ptr<google::protobuf::io::FileInputStream> stream;
   ~File() {
     stream.reset();
@@ -33,6 +35,8 @@ Result<std::unique_ptr<RecordingReader>> RecordingReader::Open(const std::string
   auto file = std::make_unique<File>();
   file->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (file->fd < 0) return NotFound("cannot open recording '" + path + "'");
+  struct stat st {};
+  if (::fstat(file->fd, &st) == 0) file->size_bytes = st.st_size;
   file->stream = std::make_unique<google::protobuf::io::FileInputStream>(file->fd);
   std::unique_ptr<RecordingReader> reader(new RecordingReader(path, std::move(file)));
   SHERLOCK_RETURN_IF_ERROR(reader->ReadHeader());
@@ -68,9 +72,12 @@ Result<RecordedFrame> RecordingReader::Next() {
   }
   const std::string where = "recording '" + path_ + "': frame " + std::to_string(next_index_);
   if (!parsed) {
-    if (clean_eof)
+    // The parser also calls a length prefix it cannot read a clean end; only the file's true
+    // end is one.
+    if (clean_eof && file_->stream->ByteCount() >= file_->size_bytes) {
       return OutOfRange("recording '" + path_ + "' ended after " + std::to_string(next_index_) +
                         " frames");
+    }
     damaged_ = true;
     damage_ = DataLoss(where + " is truncated or corrupt (" + std::to_string(next_index_) +
                        " whole frames before it)");
@@ -88,7 +95,7 @@ Result<RecordedFrame> RecordingReader::Next() {
 
 Status RecordingReader::Rewind() {
   file_->stream.reset();
-  if (::lseek(file_->fd, 0, SEEK_SET) != 0) {
+  if (::lseek(file_->fd, 0, SEEK_SET) != 0) {  // ByteCount() restarts with the new stream
     return Unavailable("cannot rewind recording '" + path_ + "'");
   }
   file_->stream = std::make_unique<google::protobuf::io::FileInputStream>(file_->fd);
