@@ -1,6 +1,7 @@
 #include "kb/ontology/owl_loader.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <set>
@@ -72,6 +73,11 @@ Result<Ontology> LoadOntology(const std::vector<std::string>& paths,
     }
     documents.push_back(std::move(document));
   }
+  for (const auto& [name, text] : options.generated_turtle) {
+    SHERLOCK_ASSIGN_OR_RETURN(RdfDocument document,
+                              ReadTurtleString(text, name, static_cast<int>(documents.size())));
+    documents.push_back(std::move(document));
+  }
   Ontology ontology;
   InterpretOwl(documents, ontology);
   for (auto& w : warnings) ontology.AddWarning(std::move(w));
@@ -79,7 +85,7 @@ Result<Ontology> LoadOntology(const std::vector<std::string>& paths,
   return ontology;
 }
 
-Result<Ontology> LoadOntologyDir(const std::string& dir) {
+Result<std::vector<std::string>> OntologyFilesIn(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return NotFound(dir + ": no such ontology folder");
   std::vector<std::string> paths;
@@ -91,7 +97,17 @@ Result<Ontology> LoadOntologyDir(const std::string& dir) {
   }
   std::sort(paths.begin(), paths.end());
   if (paths.empty()) return NotFound(dir + ": no .owl or .ttl files");
-  return LoadOntology(paths);
+  return paths;
+}
+
+Result<Ontology> LoadOntologyDir(const std::string& dir, const OwlLoadOptions& options) {
+  SHERLOCK_ASSIGN_OR_RETURN(std::vector<std::string> paths, OntologyFilesIn(dir));
+  return LoadOntology(paths, options);
+}
+
+std::string ProjectOntologyDir() {
+  if (const char* dir = std::getenv("SHERLOCK_KB_DIR"); dir != nullptr && *dir != 0) return dir;
+  return SHERLOCK_KB_ONTOLOGY_DIR;
 }
 
 }  // namespace sherlock::kb

@@ -16,6 +16,8 @@ namespace sherlock::kb {
 struct OwlLoadOptions {
   std::map<std::string, std::string> import_files;
   std::vector<std::string> search_dirs;
+  /// Generated ontologies to load with the files: name -> Turtle text (the capability ontology).
+  std::map<std::string, std::string> generated_turtle;
 };
 
 /// Loads ontologies in RDF/XML or Turtle (as Protégé and KnowRob write them) and their imports
@@ -32,6 +34,13 @@ Result<Ontology> LoadOntology(const std::vector<std::string>& paths,
 
 /// Loads every .owl and .ttl file under `dir` (sorted by name; imports among them resolve to
 /// each other).
-Result<Ontology> LoadOntologyDir(const std::string& dir);
+Result<Ontology> LoadOntologyDir(const std::string& dir, const OwlLoadOptions& options = {});
+
+/// The .owl and .ttl files directly in `dir`, sorted; kNotFound if there are none.
+Result<std::vector<std::string>> OntologyFilesIn(const std::string& dir);
+
+/// The folder of the project's ontologies (kb/ontologies in the source tree), or
+/// $SHERLOCK_KB_DIR when set.
+std::string ProjectOntologyDir();
 
 }  // namespace sherlock::kb

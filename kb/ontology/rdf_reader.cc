@@ -90,6 +90,49 @@ struct UriDeleter {
   void operator()(raptor_uri* u) const { raptor_free_uri(u); }
 };
 
+// Parses `path` (when `text` is null) or `*text` with the named raptor syntax.
+Result<RdfDocument> Parse(const std::string& path, const std::string* text, const char* syntax,
+                          int file_number) {
+  RdfDocument document;
+  document.path = path;
+  ParseState state{&document, "f" + std::to_string(file_number) + "_", nullptr, {}};
+
+  std::unique_ptr<raptor_world, WorldDeleter> world(raptor_new_world());
+  if (world == nullptr || raptor_world_open(world.get()) != 0) {
+    return Internal(path + ": cannot start the RDF parser (raptor2)");
+  }
+  raptor_world_set_log_handler(world.get(), &state, OnLog);
+  std::unique_ptr<raptor_parser, ParserDeleter> parser(raptor_new_parser(world.get(), syntax));
+  if (parser == nullptr) return Internal(path + ": raptor2 has no parser for this syntax");
+  state.parser = parser.get();
+  raptor_parser_set_statement_handler(parser.get(), &state, OnStatement);
+  raptor_parser_set_namespace_handler(parser.get(), &state, OnNamespace);
+
+  int rc = 0;
+  if (text == nullptr) {
+    const std::string absolute = std::filesystem::absolute(path).string();
+    unsigned char* uri_string = raptor_uri_filename_to_uri_string(absolute.c_str());
+    std::unique_ptr<raptor_uri, UriDeleter> uri(raptor_new_uri(world.get(), uri_string));
+    raptor_free_memory(uri_string);
+    rc = raptor_parser_parse_file(parser.get(), uri.get(), uri.get());
+  } else {
+    const std::string base = "file:///generated/" + path;
+    std::unique_ptr<raptor_uri, UriDeleter> uri(
+        raptor_new_uri(world.get(), reinterpret_cast<const unsigned char*>(base.c_str())));
+    rc = raptor_parser_parse_start(parser.get(), uri.get());
+    if (rc == 0) {
+      rc = raptor_parser_parse_chunk(
+          parser.get(), reinterpret_cast<const unsigned char*>(text->data()), text->size(), 1);
+    }
+  }
+  if (rc != 0 || !state.first_error.empty()) {
+    return InvalidArgument(
+        path + ":" +
+        (state.first_error.empty() ? std::string(" cannot be parsed") : state.first_error));
+  }
+  return document;
+}
+
 }  // namespace
 
 Result<RdfDocument> ReadRdfFile(const std::string& path, int file_number) {
@@ -97,33 +140,12 @@ Result<RdfDocument> ReadRdfFile(const std::string& path, int file_number) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     return NotFound(path + ": no such ontology file");
   }
-  RdfDocument document;
-  document.path = path;
-  ParseState state{&document, "f" + std::to_string(file_number) + "_", {}};
+  return Parse(path, nullptr, SyntaxFor(path), file_number);
+}
 
-  std::unique_ptr<raptor_world, WorldDeleter> world(raptor_new_world());
-  if (world == nullptr || raptor_world_open(world.get()) != 0) {
-    return Internal(path + ": cannot start the RDF parser (raptor2)");
-  }
-  raptor_world_set_log_handler(world.get(), &state, OnLog);
-  std::unique_ptr<raptor_parser, ParserDeleter> parser(
-      raptor_new_parser(world.get(), SyntaxFor(path)));
-  if (parser == nullptr) return Internal(path + ": raptor2 has no parser for this syntax");
-  state.parser = parser.get();
-  raptor_parser_set_statement_handler(parser.get(), &state, OnStatement);
-  raptor_parser_set_namespace_handler(parser.get(), &state, OnNamespace);
-
-  const std::string absolute = std::filesystem::absolute(path).string();
-  unsigned char* uri_string = raptor_uri_filename_to_uri_string(absolute.c_str());
-  std::unique_ptr<raptor_uri, UriDeleter> uri(raptor_new_uri(world.get(), uri_string));
-  raptor_free_memory(uri_string);
-  const int rc = raptor_parser_parse_file(parser.get(), uri.get(), uri.get());
-  if (rc != 0 || !state.first_error.empty()) {
-    return InvalidArgument(
-        path + ":" +
-        (state.first_error.empty() ? std::string(" cannot be parsed") : state.first_error));
-  }
-  return document;
+Result<RdfDocument> ReadTurtleString(const std::string& text, const std::string& name,
+                                     int file_number) {
+  return Parse(name, &text, "turtle", file_number);
 }
 
 }  // namespace sherlock::kb

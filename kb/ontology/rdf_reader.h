@@ -40,4 +40,9 @@ struct RdfDocument {
 /// Thread-safety: each call uses its own raptor world; safe to call concurrently.
 Result<RdfDocument> ReadRdfFile(const std::string& path, int file_number);
 
+/// Parses Turtle held in memory (a generated ontology); `name` stands for the file in messages
+/// and is the document's path.
+Result<RdfDocument> ReadTurtleString(const std::string& text, const std::string& name,
+                                     int file_number);
+
 }  // namespace sherlock::kb

@@ -1,2 +1,5 @@
 sherlock_test(robot_description_test SOURCES robot_description_test.cc LIBS sherlock::kb)
 sherlock_test(ontology_test SOURCES ontology_test.cc LIBS sherlock::kb)
+sherlock_test(knowledge_base_test SOURCES knowledge_base_test.cc LIBS sherlock::kb)
+sherlock_test(capability_ontology_test SOURCES capability_ontology_test.cc
+              LIBS sherlock::kb sherlock::annotators)
