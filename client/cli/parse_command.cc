@@ -118,7 +118,7 @@ std::string Caret(std::string_view text, q::SourcePosition at) {
   std::string_view line = text.substr(0, text.find('\n'));
   if (line.ends_with('\r')) line.remove_suffix(1);
   const std::vector<std::string_view> points = CodePoints(line);
-  const std::size_t column = static_cast<std::size_t>(at.column - 1);
+  const auto column = static_cast<std::size_t>(at.column - 1);
   const std::size_t begin = column > kColumnsBeforeCaret + 20 ? column - kColumnsBeforeCaret : 0;
   const std::size_t end = std::min(points.size(), begin + kShownColumns);
   std::string shown = "  ";

@@ -1,7 +1,6 @@
 #include "engine/query/lexer.h"
 
 #include <charconv>
-#include <cstdio>
 #include <string>
 
 #include "engine/query/limits.h"
@@ -25,9 +24,8 @@ bool IsWhitespace(char c) {
 bool IsContinuation(unsigned char b) { return (b & 0xC0) == 0x80; }
 
 std::string Hex(unsigned char byte) {
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "0x%02X", byte);
-  return buffer;
+  constexpr std::string_view kDigits = "0123456789ABCDEF";
+  return {'0', 'x', kDigits[byte >> 4], kDigits[byte & 0xF]};
 }
 
 std::string Bytes(std::size_t n) { return std::to_string(n) + " bytes"; }
@@ -210,8 +208,8 @@ Status Lexer::LexString(Token& token) {
       Advance();
       if (AtEnd()) return SyntaxError(at_, "end of query", closing);
       if (Current() != '\\' && !IsQuote(Current())) {
-        return SyntaxError(backslash, "'\\' before " + DescribeCurrent(),
-                           "one of \\\\ \\' \\\" \\` (a backslash escapes only these)");
+        return SyntaxError(backslash, R"('\' before )" + DescribeCurrent(),
+                           R"(one of \\ \' \" \` (a backslash escapes only these))");
       }
       token.value += Current();
       Advance();

@@ -1,5 +1,6 @@
 #include "engine/query/printer.h"
 
+#include <array>
 #include <charconv>
 #include <type_traits>
 
@@ -82,9 +83,9 @@ void Printer::Name(std::string_view name) {
 }
 
 void Printer::Write(const Number& number) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, number.value);
-  Text(std::string_view(buffer, static_cast<std::size_t>(result.ptr - buffer)));
+  std::array<char, 32> buffer;  // the shortest form of a double has at most 24 characters
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), number.value);
+  Text(std::string_view(buffer.data(), static_cast<std::size_t>(result.ptr - buffer.data())));
   Text(number.unit);
 }
 
