@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "engine/cas/annotations.h"
@@ -64,23 +65,56 @@ const AnnotatorDescriptor& ColorAnnotator::Descriptor() {
       .input_views = {kRgbView},
       .outputs = {{"SemanticColor", false, Domain()}, {"ColorHistogram", false, {}}},
       .capabilities = {"color"},
+      .parameters = {{"white_balance", ParameterType::kBool, true,
+                      "correct a mild tint of the frame from its brightest pixels first"}},
       .cost_ms = 0.5,
   };
   return d;
 }
 
-ColorAnnotator::ColorAnnotator(const ParameterMap& /*params*/) {}
+ColorAnnotator::ColorAnnotator(const ParameterMap& params)
+    : white_balance_(params.GetBool("white_balance")) {}
+
+Eigen::Vector3f ColorAnnotator::WhiteBalanceGains(const RgbImage& rgb) {
+  // White patch: the brightest 3% of a sample of pixels is taken for white when its tint is mild
+  // (a warm lamp, a camera's auto white balance); a saturated bright patch is a coloured object.
+  std::vector<std::pair<int, int>> luminance;  // (r + g + b, index)
+  for (size_t i = 0; i < rgb.size(); i += 7) {
+    const Rgb8& p = rgb[i];
+    luminance.emplace_back(p.r + p.g + p.b, static_cast<int>(i));
+  }
+  if (luminance.empty()) return Eigen::Vector3f::Ones();
+  const size_t top = std::max<size_t>(1, luminance.size() * 3 / 100);
+  std::nth_element(luminance.begin(), luminance.begin() + top, luminance.end(),
+                   std::greater<>());
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  for (size_t k = 0; k < top; ++k) {
+    const Rgb8& p = rgb[luminance[k].second];
+    mean += Eigen::Vector3f(p.r, p.g, p.b);
+  }
+  mean /= static_cast<float>(top);
+  const float mx = mean.maxCoeff(), mn = mean.minCoeff();
+  if (mx <= 0.f || (mx - mn) / mx > 0.3f) return Eigen::Vector3f::Ones();
+  return Eigen::Vector3f(mx / std::max(1.f, mean.x()), mx / std::max(1.f, mean.y()),
+                         mx / std::max(1.f, mean.z()));
+}
 
 Status ColorAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto rgb = cas.View<RgbImage>(kRgbView);
   if (rgb == nullptr) return FailedPrecondition("Color: no rgb view");
+  const Eigen::Vector3f gains = white_balance_ ? WhiteBalanceGains(*rgb) : Eigen::Vector3f::Ones();
+  auto balanced = [&](const Rgb8& p) {
+    return Rgb8{static_cast<uint8_t>(std::min(255.f, p.r * gains.x())),
+                static_cast<uint8_t>(std::min(255.f, p.g * gains.y())),
+                static_cast<uint8_t>(std::min(255.f, p.b * gains.z()))};
+  };
   for (Hypothesis& hyp : cas.hypotheses()) {
     if (context.ShouldStop()) return Cancelled("Color: told to stop");
     std::array<double, kWords.size()> counts{};
     std::vector<double> bins(kHueBins * kSatBins * kValBins, 0.0);
     for (int32_t i : hyp.pixels()) {
       if (i < 0 || static_cast<size_t>(i) >= rgb->size()) continue;
-      const Rgb8& p = (*rgb)[i];
+      const Rgb8 p = balanced((*rgb)[i]);
       counts[WordOf(p)] += 1.0;
       const Hsv c = ToHsv(p);
       const int hb = std::min(kHueBins - 1, static_cast<int>(c.h_deg / 360.f * kHueBins));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string_view>
 
@@ -16,7 +17,8 @@ namespace sherlock {
 /// (< 12 or >= 340), orange (< 45), yellow (< 70), green (< 160), cyan (< 200), blue (< 260),
 /// magenta (< 340). SemanticColor.shares holds the share of every word (all eleven, summing to 1)
 /// and color the most frequent one. ColorHistogram has 8 hue x 4 saturation x 4 value bins
-/// (index (h * 4 + s) * 4 + v), summing to 1.
+/// (index (h * 4 + s) * 4 + v), summing to 1. With `white_balance` the words are taken after a
+/// white-patch correction of a mildly tinted frame (the histogram stays on the raw pixels).
 ///
 /// Inputs: view rgb, the hypotheses. Outputs: SemanticColor, ColorHistogram.
 /// Thread-safety: Process() is reentrant.
@@ -32,6 +34,12 @@ class ColorAnnotator final : public Annotator {
 
   /// The index into kWords of the colour word of one pixel.
   static int WordOf(const Rgb8& pixel);
+  /// Per-channel gains that turn the frame's brightest pixels grey, when they are only mildly
+  /// tinted; ones otherwise.
+  static Eigen::Vector3f WhiteBalanceGains(const RgbImage& rgb);
+
+ private:
+  bool white_balance_;
 };
 
 }  // namespace sherlock

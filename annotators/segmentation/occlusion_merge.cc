@@ -17,7 +17,8 @@ constexpr float kColourAgreement = 70.f;      // Euclidean distance of mean RGB,
 constexpr float kMaxGap_m = 0.3f;
 constexpr double kMinRowShare = 0.4;
 constexpr int kMinRows = 3;
-constexpr float kFootprintShare = 0.8f;  // footprint centres closer than this share of the radius
+constexpr float kFootprintShare = 1.5f;  // centres closer than this share of the summed radii
+constexpr float kRimAgreement_m = 0.02f;
 
 // Share of the rows both parts cover where `left` and `right` are separated by an occluder.
 bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const ClusterPart& right) {
@@ -219,8 +220,10 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
       const float overlap = std::min(pa.top_height_m, pb.top_height_m) -
                             std::max(pa.bottom_height_m, pb.bottom_height_m);
       if (overlap < vertical_overlap_m) continue;
-      const float radius = std::max(pa.footprint_radius_m, pb.footprint_radius_m);
-      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radius) continue;
+      // Rims are level: the inside and outside of a bowl or mug end at the same height.
+      if (std::abs(pa.top_height_m - pb.top_height_m) > kRimAgreement_m) continue;
+      const float radii = pa.footprint_radius_m + pb.footprint_radius_m;
+      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radii) continue;
       ClusterPart& keep = pa.pixels.size() >= pb.pixels.size() ? pa : pb;
       ClusterPart& drop = pa.pixels.size() >= pb.pixels.size() ? pb : pa;
       const float wk = static_cast<float>(keep.pixels.size());

@@ -45,9 +45,9 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
                           std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts);
 
-/// Joins parts whose footprints on the support share a centre (closer than 0.8 of the larger
-/// footprint's RMS radius) and whose height ranges overlap by `vertical_overlap_m`: the inside of
-/// a bowl and its front rim, cut by the depth jump at the rim. A stacked box starts where the box
+/// Joins parts whose footprints on the support nearly share a centre (closer than 1.5 times the
+/// sum of their RMS radii), whose tops agree within 2 cm and whose height ranges overlap by
+/// `vertical_overlap_m`: the inside of a bowl or mug and its outside, cut by the depth jump at the rim. A stacked box starts where the box
 /// below it ends, so it stays apart.
 void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts);

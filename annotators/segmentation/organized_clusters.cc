@@ -79,6 +79,8 @@ const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
             "join parts cut by a concave crease that agree in colour, and small fragments"},
            {"fragment_points", ParameterType::kInt, int64_t{1500},
             "parts smaller than this, in pixels, join the part they share a crease with"},
+           {"max_footprint_radius_m", ParameterType::kDouble, 0.15,
+            "clusters spread wider on the support (RMS radius, metres) are walls or furniture"},
            {"merge_occluded", ParameterType::kBool, true,
             "join the parts of one object split by a nearer occluder"}},
       .cost_ms = 3.0,
@@ -96,6 +98,7 @@ OrganizedClustersAnnotator::OrganizedClustersAnnotator(const ParameterMap& param
       min_object_height_m_(params.GetDouble("min_object_height_m")),
       merge_creases_(params.GetBool("merge_creases")),
       fragment_points_(static_cast<int>(params.GetInt("fragment_points"))),
+      max_footprint_radius_m_(params.GetDouble("max_footprint_radius_m")),
       merge_occluded_(params.GetBool("merge_occluded")) {}
 
 Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) {
@@ -237,6 +240,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
     if (part.top_height_m < min_object_height_m_) continue;
+    if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     std::sort(part.pixels.begin(), part.pixels.end());
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;

@@ -35,6 +35,7 @@ class OrganizedClustersAnnotator final : public Annotator {
   double min_object_height_m_;
   bool merge_creases_;
   int fragment_points_;
+  double max_footprint_radius_m_;
   bool merge_occluded_;
 };
 

@@ -3,3 +3,5 @@ sherlock_test(preprocessing_test SOURCES preprocessing/organized_normals_test.cc
               LIBS sherlock::annotators)
 sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
               LIBS sherlock::annotators)
+sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
+              LIBS sherlock::annotators)
