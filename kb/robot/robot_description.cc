@@ -8,7 +8,7 @@
 namespace sherlock {
 
 const std::set<std::string>& KnownCapabilities() {
-  static const std::set<std::string> known{"depth", "color"};
+  static const std::set<std::string> known{"color", "depth", "localization"};
   return known;
 }
 
@@ -33,7 +33,7 @@ Result<RobotDescription> ParseRobotDescription(const std::string& yaml_text,
     if (!c.IsScalar() || KnownCapabilities().count(c.Scalar()) == 0) {
       return InvalidArgument(source + ":" + std::to_string(c.Mark().line + 1) +
                              ": unknown capability '" + (c.IsScalar() ? c.Scalar() : "?") +
-                             "' (known: depth, color)");
+                             "' (known: color, depth, localization)");
     }
     robot.capabilities.insert(c.Scalar());
   }

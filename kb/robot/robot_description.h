@@ -14,7 +14,7 @@ namespace sherlock {
 ///   capabilities: [depth, color]
 struct RobotDescription {
   std::string name;
-  std::set<std::string> capabilities;  // "depth", "color"
+  std::set<std::string> capabilities;  // "depth", "color", "localization"
 
   bool Has(const std::string& capability) const { return capabilities.count(capability) != 0; }
 };

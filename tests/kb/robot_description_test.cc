@@ -20,7 +20,7 @@ TEST(RobotDescriptionTest, TheShippedRobotsLoad) {
 TEST(RobotDescriptionTest, BadFilesAreNamed) {
   EXPECT_EQ(
       ParseRobotDescription("name: r\ncapabilities: [depth, xray]\n", "r.yaml").status().message(),
-      "r.yaml:2: unknown capability 'xray' (known: depth, color)");
+      "r.yaml:2: unknown capability 'xray' (known: color, depth, localization)");
   EXPECT_EQ(ParseRobotDescription("capabilities: []\n", "r.yaml").status().message(),
             "r.yaml: a robot description needs a 'name'");
   EXPECT_EQ(ParseRobotDescription("name: r\n", "r.yaml").status().message(),

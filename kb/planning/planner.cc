@@ -1,0 +1,448 @@
+#include "kb/planning/planner.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "engine/cas/views.h"
+#include "engine/query/printer.h"
+#include "kb/planning/attribute_bindings.h"
+
+namespace sherlock::kb {
+namespace {
+
+// What has to be perceived: an annotation type or a view, maybe one value of its domain.
+struct Need {
+  std::string type;
+  bool is_view = false;
+  std::string attribute;  // query attribute, for value reasoning; empty for prerequisites
+  std::string value;      // empty: any value
+  std::string reason;
+  bool hard = true;  // soft needs (from class expansion) become notes when they cannot be met
+};
+
+bool IsSensorView(const std::string& view) { return view == kRgbView || view == kDepthView; }
+
+std::string Join(const std::vector<std::string>& items, const char* separator = ", ") {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+
+std::string ValueWord(const query::Value& value) {
+  if (value.Is<query::Symbol>()) return value.As<query::Symbol>().name;
+  if (value.Is<query::String>()) return value.As<query::String>().text;
+  return {};
+}
+
+bool IsGenericType(const std::string& type) {
+  return type.empty() || type == "object" || type == "object-part" || type == "scene" ||
+         type == "location";
+}
+
+}  // namespace
+
+// The state of one planning run.
+class PlanBuilder {
+ public:
+  PlanBuilder(const Planner& planner, const BelievedObjects* beliefs)
+      : p_(planner), beliefs_(beliefs) {}
+
+  Status Start(const PipelineSpec& continuous) {
+    for (const StepSpec& step : continuous.steps) {
+      const AnnotatorDescriptor* d = p_.registry_.Find(step.annotator);
+      if (d == nullptr) {
+        return NotFound("continuous pipeline '" + continuous.name + "': no annotator '" +
+                        step.annotator + "'");
+      }
+      SHERLOCK_RETURN_IF_ERROR(CheckCapabilities(*d, "in the continuous pipeline"));
+      if (Planned(d->name)) continue;
+      order_.push_back({d, "continuous pipeline", true});
+      plan_.continuous_steps.push_back(step);
+    }
+    return Status::Ok();
+  }
+
+  Status Description(const query::Description& description, const std::string& context) {
+    if (!IsGenericType(description.type)) {
+      SHERLOCK_RETURN_IF_ERROR(ExpandClass(description.type, "the object type", context));
+    }
+    for (const query::Attribute& attribute : description.attributes) {
+      SHERLOCK_RETURN_IF_ERROR(Attribute(attribute, context));
+    }
+    return Status::Ok();
+  }
+
+  Status Keyword(const std::string& keyword) {
+    const AttributeBinding* binding = FindAttributeBinding(keyword);
+    if (binding == nullptr || binding->annotation_type.empty()) {
+      return FailedPrecondition("no annotator can perceive :" + keyword);
+    }
+    return Serve({binding->annotation_type, false, keyword, "", "asked for: :" + keyword, true});
+  }
+
+  Status Finish() {
+    SHERLOCK_RETURN_IF_ERROR(EnsureHypotheses());
+    SHERLOCK_RETURN_IF_ERROR(Sort());
+    AddContext();
+    return Status::Ok();
+  }
+
+  Plan TakePlan() { return std::move(plan_); }
+
+ private:
+  struct Entry {
+    const AnnotatorDescriptor* descriptor;
+    std::string reason;
+    bool from_continuous = false;
+  };
+
+  bool Planned(const std::string& name) const {
+    return std::any_of(order_.begin(), order_.end(),
+                       [&](const Entry& e) { return e.descriptor->name == name; });
+  }
+
+  Status CheckCapabilities(const AnnotatorDescriptor& d, const std::string& why) const {
+    for (const std::string& capability : d.capabilities) {
+      if (!p_.robot_.Has(capability)) {
+        return FailedPrecondition(d.name + " needs the robot capability '" + capability +
+                                  "', which robot '" + p_.robot_.name + "' lacks (" + why + ")");
+      }
+    }
+    return Status::Ok();
+  }
+
+  Status Attribute(const query::Attribute& attribute, const std::string& context) {
+    const std::string printed = query::Print(attribute);
+    const std::string reason = "asked for: " + printed + context;
+    const AttributeBinding* binding = FindAttributeBinding(attribute.name);
+    if (binding == nullptr) {
+      return FailedPrecondition("no annotator can perceive the attribute '" + attribute.name +
+                                "' of " + printed);
+    }
+    switch (binding->kind) {
+      case AttributeBinding::Kind::kClass: {
+        const std::string word = ValueWord(attribute.value);
+        if (word.empty()) {
+          return InvalidArgument(printed + ": " + attribute.name + " takes a class name");
+        }
+        return ExpandClass(word, printed, context);
+      }
+      case AttributeBinding::Kind::kRelation:
+        return Relation(attribute, *binding, reason);
+      case AttributeBinding::Kind::kPerceived:
+        return Serve({binding->annotation_type, false, attribute.name, ValueWord(attribute.value),
+                      reason, true});
+    }
+    return Status::Ok();
+  }
+
+  // Spatial and part relations need the objects' geometry, and whatever describes the
+  // reference object; a named region or category needs the Location annotation.
+  Status Relation(const query::Attribute& attribute, const AttributeBinding& binding,
+                  const std::string& reason) {
+    const query::Value* target = &attribute.value;
+    if (attribute.value.Is<query::Relation>()) {
+      target = &*attribute.value.As<query::Relation>().target;
+      SHERLOCK_RETURN_IF_ERROR(Serve({"Geometry", false, "", "", reason, true}));
+    } else {
+      SHERLOCK_RETURN_IF_ERROR(Serve({binding.annotation_type, false, "", "", reason, true}));
+    }
+    if (const query::Description* d = target->description()) {
+      return Description(*d, " (the reference of " + attribute.name + ")");
+    }
+    if (target->Is<query::List>()) {
+      for (const query::Value& item : target->As<query::List>().items) {
+        if (const query::Description* d = item.description()) {
+          SHERLOCK_RETURN_IF_ERROR(Description(*d, " (the reference of " + attribute.name + ")"));
+        }
+      }
+    }
+    return Status::Ok();
+  }
+
+  // (class X) / (type X) / a description of type X: perceive the visual properties of X and of
+  // every class below it.
+  Status ExpandClass(const std::string& name, const std::string& asked,
+                     const std::string& context) {
+    auto cls = p_.kb_.FindClass(name);
+    if (!cls.ok()) {
+      return FailedPrecondition(asked + context + ": " + cls.status().message() +
+                                " in the knowledge base");
+    }
+    asked_classes_.push_back(*cls);
+    const Ontology& o = p_.kb_.ontology();
+    std::map<std::pair<std::string, std::string>, std::vector<std::string>> facts;
+    for (ClassId c : p_.kb_.SelfAndSubClasses(*cls)) {
+      for (const VisualFact& f : p_.kb_.VisualProperties(c)) {
+        facts[{f.attribute, f.value}].push_back(o.Class(c).local_name);
+      }
+    }
+    for (const auto& [fact, classes] : facts) {
+      const std::string reason = "visual property (" + fact.first + " " + fact.second + ") of " +
+                                 Join(classes) + ", from " + asked + context;
+      const AttributeBinding* binding = FindAttributeBinding(fact.first);
+      if (binding == nullptr || binding->annotation_type.empty()) continue;
+      SHERLOCK_RETURN_IF_ERROR(
+          Serve({binding->annotation_type, false, fact.first, fact.second, reason, false}));
+    }
+    return Status::Ok();
+  }
+
+  // Whether `d`'s output `type` can tell `value`: exactly, approximately (the domain has a more
+  // general word: asked cylinder, told round), or not at all.
+  enum class Fit { kNo, kApproximate, kExact };
+  Fit DomainFit(const AnnotatorDescriptor& d, const Need& need, std::string* general) const {
+    const OutputSpec* out = d.Output(need.type);
+    if (out == nullptr || out->is_view != need.is_view) return Fit::kNo;
+    if (need.value.empty() || out->domain.empty()) return Fit::kExact;
+    for (const auto& v : out->domain) {
+      if (p_.kb_.ValueSatisfies(need.attribute, need.value, v)) return Fit::kExact;
+    }
+    for (const auto& v : out->domain) {
+      if (p_.kb_.ValueSatisfies(need.attribute, v, need.value)) {
+        *general = v;
+        return Fit::kApproximate;
+      }
+    }
+    return Fit::kNo;
+  }
+
+  // Soft needs that cannot be met become notes.
+  Status Soft(const Need& need, Status status) {
+    if (status.ok() || need.hard) return status;
+    plan_.notes.push_back("not perceived: " + need.reason + ": " + status.message());
+    return Status::Ok();
+  }
+
+  Status Serve(const Need& need) { return Soft(need, ServeOrFail(need)); }
+
+  Status ServeOrFail(const Need& need) {
+    const std::string asked = need.value.empty() ? need.type : need.attribute + " " + need.value;
+    std::vector<const AnnotatorDescriptor*> producers;
+    std::vector<const AnnotatorDescriptor*> approximate;
+    std::vector<std::string> domains;
+    std::string general;
+    for (const AnnotatorDescriptor* d : p_.registry_.Descriptors()) {
+      const OutputSpec* out = d->Output(need.type);
+      if (out == nullptr || out->is_view != need.is_view) continue;
+      domains.push_back(d->name + " gives " + (out->domain.empty() ? "any" : Join(out->domain)));
+      switch (DomainFit(*d, need, &general)) {
+        case Fit::kExact:
+          producers.push_back(d);
+          break;
+        case Fit::kApproximate:
+          approximate.push_back(d);
+          break;
+        case Fit::kNo:
+          break;
+      }
+    }
+    if (domains.empty()) {
+      return FailedPrecondition("no annotator produces " + need.type + ", so " +
+                                (need.value.empty() ? need.type : "(" + asked + ")") +
+                                " cannot be perceived (" + need.reason + ")");
+    }
+    if (producers.empty() && !approximate.empty()) {
+      plan_.notes.push_back("(" + asked + ") is perceived as " + general + " (" + need.value +
+                            " is a kind of " + general + ")");
+      producers = approximate;
+    }
+    if (producers.empty()) {
+      return FailedPrecondition("no annotator can tell (" + asked + "): " + Join(domains, "; ") +
+                                " (" + need.reason + ")");
+    }
+    for (const AnnotatorDescriptor* d : producers) {
+      if (Planned(d->name)) return Status::Ok();
+    }
+    const auto runnable = [&](const AnnotatorDescriptor* d) {
+      return std::all_of(d->capabilities.begin(), d->capabilities.end(),
+                         [&](const std::string& c) { return p_.robot_.Has(c); });
+    };
+    std::stable_sort(producers.begin(), producers.end(),
+                     [&](const AnnotatorDescriptor* a, const AnnotatorDescriptor* b) {
+                       if (runnable(a) != runnable(b)) return runnable(a);
+                       if (a->cost_ms != b->cost_ms) return a->cost_ms < b->cost_ms;
+                       return a->name < b->name;
+                     });
+    return Add(*producers.front(), need.reason);
+  }
+
+  // Adds `d` after its missing prerequisites (depth first, so the order is already one that
+  // respects every dependency on the annotators added here).
+  Status Add(const AnnotatorDescriptor& d, const std::string& reason) {
+    if (Planned(d.name)) return Status::Ok();
+    if (std::find(chain_.begin(), chain_.end(), d.name) != chain_.end()) {
+      std::vector<std::string> cycle(std::find(chain_.begin(), chain_.end(), d.name), chain_.end());
+      cycle.push_back(d.name);
+      return FailedPrecondition("the prerequisites form a cycle: " + Join(cycle, " -> "));
+    }
+    SHERLOCK_RETURN_IF_ERROR(CheckCapabilities(d, reason));
+    chain_.push_back(d.name);
+    std::vector<Need> inputs;
+    for (const auto& v : d.input_views) {
+      if (!IsSensorView(v)) inputs.push_back({v, true, "", "", "prerequisite of " + d.name, true});
+    }
+    for (const auto& a : d.input_annotations) {
+      inputs.push_back({a, false, "", "", "prerequisite of " + d.name, true});
+    }
+    for (Need& input : inputs) {
+      if (Produced(input)) continue;
+      input.reason += ": " + input.type;
+      const Status status = ServeOrFail(input);
+      if (!status.ok()) {
+        chain_.pop_back();
+        return status;
+      }
+    }
+    chain_.pop_back();
+    order_.push_back({&d, reason, false});
+    return Status::Ok();
+  }
+
+  bool Produced(const Need& need) const {
+    return std::any_of(order_.begin(), order_.end(), [&](const Entry& e) {
+      const OutputSpec* out = e.descriptor->Output(need.type);
+      return out != nullptr && out->is_view == need.is_view;
+    });
+  }
+
+  static bool MakesHypotheses(const AnnotatorDescriptor& d) {
+    return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
+  }
+
+  // Per-hypothesis annotators need a hypothesis generator before them.
+  Status EnsureHypotheses() {
+    bool needed = false;
+    for (const Entry& e : order_) {
+      if (MakesHypotheses(*e.descriptor)) return Status::Ok();
+      needed = needed || e.descriptor->per_hypothesis;
+    }
+    if (!needed) return Status::Ok();
+    std::vector<const AnnotatorDescriptor*> generators;
+    for (const AnnotatorDescriptor* d : p_.registry_.Descriptors()) {
+      if (MakesHypotheses(*d)) generators.push_back(d);
+    }
+    if (generators.empty()) return FailedPrecondition("no annotator generates object hypotheses");
+    std::stable_sort(generators.begin(), generators.end(), [&](auto* a, auto* b) {
+      const bool ra = CheckCapabilities(*a, "").ok(), rb = CheckCapabilities(*b, "").ok();
+      if (ra != rb) return ra;
+      return a->cost_ms < b->cost_ms;
+    });
+    return Add(*generators.front(), "object hypotheses for the annotators that describe them");
+  }
+
+  // Kahn's algorithm over the dependencies between planned steps; ties keep the order in which
+  // steps were planned, so the continuous pipeline keeps its own order.
+  Status Sort() {
+    std::vector<const AnnotatorDescriptor*> descriptors;
+    for (const Entry& e : order_) descriptors.push_back(e.descriptor);
+    const size_t n = order_.size();
+    std::vector<std::set<size_t>> before(n);  // before[i]: steps that must run before i
+    for (size_t i = 0; i < n; ++i) {
+      std::vector<std::pair<std::string, bool>> inputs;
+      for (const auto& v : descriptors[i]->input_views) inputs.push_back({v, true});
+      for (const auto& a : descriptors[i]->input_annotations) inputs.push_back({a, false});
+      for (size_t j = 0; j < n; ++j) {
+        if (i == j) continue;
+        for (const auto& [type, is_view] : inputs) {
+          const OutputSpec* out = descriptors[j]->Output(type);
+          if (out != nullptr && out->is_view == is_view) before[i].insert(j);
+        }
+        // Hypothesis generators come before the per-hypothesis annotators.
+        if (MakesHypotheses(*descriptors[j]) && !MakesHypotheses(*descriptors[i]) &&
+            descriptors[i]->per_hypothesis) {
+          before[i].insert(j);
+        }
+      }
+    }
+    std::vector<char> done(n, 0);
+    for (size_t placed = 0; placed < n; ++placed) {
+      size_t next = n;
+      for (size_t i = 0; i < n && next == n; ++i) {
+        if (done[i]) continue;
+        if (std::all_of(before[i].begin(), before[i].end(), [&](size_t j) { return done[j]; })) {
+          next = i;
+        }
+      }
+      if (next == n) {
+        std::vector<std::string> stuck;
+        for (size_t i = 0; i < n; ++i) {
+          if (!done[i]) stuck.push_back(descriptors[i]->name);
+        }
+        return FailedPrecondition("the prerequisites form a cycle among: " + Join(stuck));
+      }
+      done[next] = 1;
+      plan_.steps.push_back(
+          {order_[next].descriptor->name, order_[next].reason, order_[next].from_continuous, {}});
+    }
+    return Status::Ok();
+  }
+
+  // Context through knowledge: restrict the hypothesis generators to the regions of believed
+  // objects in or on which the asked-for objects are usually found.
+  void AddContext() {
+    if (beliefs_ == nullptr || asked_classes_.empty()) return;
+    const Ontology& o = p_.kb_.ontology();
+    std::vector<RegionRestriction> regions;
+    const std::vector<CandidateObject> objects = beliefs_->Objects();
+    for (ClassId asked : asked_classes_) {
+      for (const UsualPlace& place : p_.kb_.UsualPlaces(asked)) {
+        for (const CandidateObject& object : objects) {
+          auto cls = p_.kb_.FindClass(object.class_name);
+          if (object.class_name.empty() || !cls.ok() || !p_.kb_.IsSubClassOf(*cls, place.place)) {
+            continue;
+          }
+          const std::string because = o.Class(place.declared_on).local_name + " isFound" +
+                                      (place.relation == "in" ? "In " : "On ") +
+                                      o.Class(place.place).local_name;
+          regions.push_back({object.id, place.relation, because});
+        }
+      }
+    }
+    if (regions.empty()) return;
+    for (PlannedStep& step : plan_.steps) {
+      if (MakesHypotheses(*p_.registry_.Find(step.annotator))) step.regions = regions;
+    }
+  }
+
+  const Planner& p_;
+  const BelievedObjects* beliefs_;
+  std::vector<Entry> order_;
+  std::vector<std::string> chain_;  // annotators being added, for cycle detection
+  std::vector<ClassId> asked_classes_;
+  Plan plan_;
+};
+
+Planner::Planner(const Registry& registry, const KnowledgeBase& kb, RobotDescription robot)
+    : registry_(registry), kb_(kb), robot_(std::move(robot)) {}
+
+Result<Plan> Planner::PlanDescription(const query::Description& description,
+                                      const PipelineSpec& continuous,
+                                      const BelievedObjects* beliefs) const {
+  PlanBuilder builder(*this, beliefs);
+  SHERLOCK_RETURN_IF_ERROR(builder.Start(continuous));
+  SHERLOCK_RETURN_IF_ERROR(builder.Description(description, ""));
+  SHERLOCK_RETURN_IF_ERROR(builder.Finish());
+  return builder.TakePlan();
+}
+
+Result<Plan> Planner::PlanQuery(const query::Query& query, const PipelineSpec& continuous,
+                                const BelievedObjects* beliefs) const {
+  if (const auto* detect = std::get_if<query::DetectQuery>(&query.body)) {
+    return PlanDescription(detect->description, continuous, beliefs);
+  }
+  if (const auto* task = std::get_if<query::TaskQuery>(&query.body)) {
+    if (!task->target) return InvalidArgument("a task without a target needs no pipeline");
+    return PlanDescription(*task->target, continuous, beliefs);
+  }
+  const auto& inspect = std::get<query::InspectQuery>(query.body);
+  PlanBuilder builder(*this, beliefs);
+  SHERLOCK_RETURN_IF_ERROR(builder.Start(continuous));
+  for (const query::Keyword& k : inspect.keywords)
+    SHERLOCK_RETURN_IF_ERROR(builder.Keyword(k.name));
+  SHERLOCK_RETURN_IF_ERROR(builder.Finish());
+  return builder.TakePlan();
+}
+
+}  // namespace sherlock::kb

@@ -1,0 +1,216 @@
+#include "kb/planning/planner.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "annotators/register.h"
+#include "engine/pipeline/pipeline.h"
+#include "engine/query/parser.h"
+
+namespace sherlock::kb {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::IsSupersetOf;
+
+const KnowledgeBase& Kb() {
+  static const KnowledgeBase* kb = [] {
+    auto loaded = KnowledgeBase::Load(&BuiltinRegistry());
+    EXPECT_TRUE(loaded.ok()) << loaded.status();
+    return new KnowledgeBase(std::move(loaded).value());
+  }();
+  return *kb;
+}
+
+RobotDescription Robot(const std::string& file) {
+  auto robot = LoadRobotDescription(SHERLOCK_SOURCE_DIR "/config/robots/" + file);
+  EXPECT_TRUE(robot.ok()) << robot.status();
+  return robot.ok() ? *robot : RobotDescription{};
+}
+
+Result<Plan> PlanFor(const std::string& text, const std::string& robot = "pr2.yaml",
+                     const PipelineSpec& continuous = {"empty", {}},
+                     const BelievedObjects* beliefs = nullptr) {
+  auto q = query::Parse(text);
+  EXPECT_TRUE(q.ok()) << q.status();
+  if (!q.ok()) return q.status();
+  Planner planner(BuiltinRegistry(), Kb(), Robot(robot));
+  return planner.PlanQuery(*q, continuous, beliefs);
+}
+
+// Every step's inputs are produced by an earlier step or by the frame.
+void ExpectDependenciesRespected(const Plan& plan) {
+  std::vector<const AnnotatorDescriptor*> steps;
+  for (const auto& name : plan.AnnotatorNames()) steps.push_back(BuiltinRegistry().Find(name));
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const std::vector<const AnnotatorDescriptor*> earlier(steps.begin(), steps.begin() + i);
+    const std::vector<const AnnotatorDescriptor*> later(steps.begin() + i + 1, steps.end());
+    EXPECT_EQ(MissingInput(BuiltinRegistry(), earlier, *steps[i], later), "");
+  }
+}
+
+size_t IndexOf(const Plan& plan, const std::string& name) {
+  const auto names = plan.AnnotatorNames();
+  return std::find(names.begin(), names.end(), name) - names.begin();
+}
+
+// The paper's example: color, shape and location from an empty continuous pipeline.
+TEST(PlannerTest, PaperExampleColorShapeLocation) {
+  auto plan = PlanFor("(detect (an object (color red) (shape round) (location 'counter_top')))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_THAT(plan->AnnotatorNames(),
+              IsSupersetOf({"SupportPlanes", "OrganizedClusters", "OrganizedNormals", "Shape",
+                            "Color", "Location"}));
+  ExpectDependenciesRespected(*plan);
+  EXPECT_LT(IndexOf(*plan, "OrganizedNormals"), IndexOf(*plan, "SupportPlanes"));
+  EXPECT_LT(IndexOf(*plan, "SupportPlanes"), IndexOf(*plan, "OrganizedClusters"));
+  EXPECT_LT(IndexOf(*plan, "OrganizedClusters"), IndexOf(*plan, "Color"));
+  EXPECT_LT(IndexOf(*plan, "OrganizedClusters"), IndexOf(*plan, "Shape"));
+  // Nothing that was not needed: no blur score, no camera motion, no region filter.
+  EXPECT_EQ(plan->steps.size(), 8u) << plan->Format();
+  EXPECT_EQ(plan->steps[IndexOf(*plan, "Color")].reason, "asked for: (color red)");
+  EXPECT_THAT(plan->steps[IndexOf(*plan, "OrganizedNormals")].reason, HasSubstr("prerequisite of"));
+}
+
+TEST(PlannerTest, DeterministicForTheSameInputs) {
+  const std::string q = "(detect (an object (color red) (shape round) (location 'counter_top')))";
+  auto a = PlanFor(q), b = PlanFor(q);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->Format(), b->Format());
+}
+
+TEST(PlannerTest, ColorOnlyRobotAskingForShapeIsRefused) {
+  auto plan = PlanFor("(detect (an object (shape round)))", "color-only.yaml");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_EQ(plan.status().message(),
+            "Shape needs the robot capability 'depth', which robot 'color-only' lacks (asked for: "
+            "(shape round))");
+}
+
+TEST(PlannerTest, LogoIsRefusedByName) {
+  auto plan = PlanFor("(detect (an object (logo Mondamin)))");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.status().message(),
+            "no annotator produces Logo, so (logo Mondamin) cannot be perceived (asked for: "
+            "(logo Mondamin))");
+}
+
+TEST(PlannerTest, ValueOutsideEveryDomainIsRefused) {
+  auto plan = PlanFor("(detect (an object (shape pyramid)))");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_THAT(plan.status().message(),
+              HasSubstr("no annotator can tell (shape pyramid): Shape gives box, round, flat"));
+}
+
+TEST(PlannerTest, ContinuousPipelineAlreadyServesColor) {
+  auto continuous = LoadPipelineSpec(SHERLOCK_SOURCE_DIR "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(continuous.ok()) << continuous.status();
+  auto plan = PlanFor("(detect (an object (color red)))", "pr2.yaml", *continuous);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  ASSERT_EQ(plan->steps.size(), continuous->steps.size());
+  for (size_t i = 0; i < plan->steps.size(); ++i) {
+    EXPECT_EQ(plan->steps[i].annotator, continuous->steps[i].annotator);
+    EXPECT_TRUE(plan->steps[i].from_continuous);
+  }
+  // The continuous steps keep their parameters.
+  const PipelineSpec spec = plan->ToPipelineSpec("planned");
+  EXPECT_EQ(spec.steps[IndexOf(*plan, "Location")].params.count("map"), 1u);
+}
+
+TEST(PlannerTest, ObjectDrivenPlanningExpandsTheClass) {
+  auto plan = PlanFor("(detect (an object (class 'KnusperHonig')))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  // KnusperHonig is a green box of medium size: colour, shape and size (Geometry) are perceived.
+  EXPECT_THAT(plan->AnnotatorNames(), IsSupersetOf({"Color", "Shape", "Geometry"}));
+  EXPECT_THAT(plan->steps[IndexOf(*plan, "Color")].reason,
+              HasSubstr("visual property (color green) of KnusperHonig"));
+  ExpectDependenciesRespected(*plan);
+}
+
+TEST(PlannerTest, TypeExpansionNotesWhatCannotBePerceived) {
+  auto plan = PlanFor("(detect (an object (type 'Food')))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_THAT(plan->AnnotatorNames(), IsSupersetOf({"Color", "Shape", "Geometry"}));
+  // MondaminPancakeMix's logo cannot be perceived yet: a note, not a refusal.
+  EXPECT_THAT(plan->Format(), HasSubstr("not perceived: visual property (logo Mondamin)"));
+}
+
+TEST(PlannerTest, DescriptionTypeIsAClass) {
+  auto plan = PlanFor("(detect (a cup))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_THAT(plan->AnnotatorNames(), IsSupersetOf({"Shape"}));
+  EXPECT_THAT(plan->Format(), HasSubstr("(shape cylinder) is perceived as round"));
+  auto unknown = PlanFor("(detect (a teapot))");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.status().message(), "the object type: no class 'teapot' in the knowledge base");
+}
+
+TEST(PlannerTest, KnownContainerRestrictsTheGenerators) {
+  CandidateObject rack;
+  rack.id = "rack-1";
+  rack.class_name = "TubeRack";
+  CandidateObject plate;
+  plate.id = "plate-1";
+  plate.class_name = "WhitePlate";
+  VectorBelievedObjects beliefs({rack, plate});
+  auto tubes = PlanFor("(detect (a centrifuge-tube))", "pr2.yaml", {"empty", {}}, &beliefs);
+  ASSERT_TRUE(tubes.ok()) << tubes.status();
+  const PlannedStep& clusters = tubes->steps[IndexOf(*tubes, "OrganizedClusters")];
+  ASSERT_EQ(clusters.regions.size(), 1u);
+  EXPECT_EQ(clusters.regions[0].object_id, "rack-1");
+  EXPECT_EQ(clusters.regions[0].relation, "in");
+  EXPECT_EQ(clusters.regions[0].because, "Tube isFoundIn TubeRack");
+  // The same mechanism for cutlery on plates; nothing for objects without such knowledge.
+  auto spoons = PlanFor("(detect (a spoon))", "pr2.yaml", {"empty", {}}, &beliefs);
+  ASSERT_TRUE(spoons.ok()) << spoons.status();
+  const auto& spoon_regions = spoons->steps[IndexOf(*spoons, "OrganizedClusters")].regions;
+  ASSERT_EQ(spoon_regions.size(), 1u);
+  EXPECT_EQ(spoon_regions[0].object_id, "plate-1");
+  EXPECT_EQ(spoon_regions[0].because, "Cutlery isFoundOn Plate");
+  auto cups = PlanFor("(detect (a cup))", "pr2.yaml", {"empty", {}}, &beliefs);
+  ASSERT_TRUE(cups.ok());
+  EXPECT_TRUE(cups->steps[IndexOf(*cups, "OrganizedClusters")].regions.empty());
+}
+
+// Two annotators that need each other's output.
+struct CycleA final : Annotator {
+  static const AnnotatorDescriptor& Descriptor() {
+    static const AnnotatorDescriptor d{
+        .name = "CycleA", .input_annotations = {"B"}, .outputs = {{"A", false, {}}}};
+    return d;
+  }
+  explicit CycleA(const ParameterMap&) {}
+  Status Process(Cas&, const RunContext&) override { return Status::Ok(); }
+};
+struct CycleB final : Annotator {
+  static const AnnotatorDescriptor& Descriptor() {
+    static const AnnotatorDescriptor d{.name = "CycleB",
+                                       .input_annotations = {"A"},
+                                       .outputs = {{"B", false, {}}, {"Shape", false, {}}}};
+    return d;
+  }
+  explicit CycleB(const ParameterMap&) {}
+  Status Process(Cas&, const RunContext&) override { return Status::Ok(); }
+};
+
+TEST(PlannerTest, CycleIsRefused) {
+  Registry registry;
+  registry.Register<CycleA>();
+  registry.Register<CycleB>();
+  Planner planner(registry, Kb(), Robot("pr2.yaml"));
+  auto q = query::Parse("(detect (an object (shape box)))");
+  ASSERT_TRUE(q.ok());
+  auto plan = planner.PlanQuery(*q, {"empty", {}});
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.status().message(), "the prerequisites form a cycle: CycleB -> CycleA -> CycleB");
+}
+
+TEST(PlannerTest, InspectKeywords) {
+  auto plan = PlanFor("(inspect #obj-1 :pose)");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_THAT(plan->AnnotatorNames(), IsSupersetOf({"Geometry"}));
+}
+
+}  // namespace
+}  // namespace sherlock::kb
