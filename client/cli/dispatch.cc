@@ -16,6 +16,8 @@ const std::vector<HelperCommand>& HelperCommands() {
       {"pipeline", "run a pipeline in-process on a frame and print per-annotator times"},
       {"annotators", "list the registered annotators and their descriptors (offline)"},
       {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
+      {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
+      {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
   };
   return commands;
 }
