@@ -28,3 +28,15 @@ sherlock_helper(annotators offline/annotators_main.cc)
 sherlock_helper(evaluate offline/evaluate_main.cc)
 sherlock_helper(kb offline/kb_main.cc)
 sherlock_helper(plan offline/plan_main.cc)
+
+# sherlockd itself.
+file(GLOB daemon_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/daemon/*.cc)
+list(FILTER daemon_sources EXCLUDE REGEX "_main\\.cc$")
+sherlock_library(daemon SOURCES ${daemon_sources})
+target_link_libraries(sherlock_daemon PUBLIC sherlock::server sherlock::service sherlock::query
+                                      PRIVATE yaml-cpp)
+add_executable(sherlockd daemon/sherlockd_main.cc)
+sherlock_warnings(sherlockd)
+target_link_libraries(sherlockd PRIVATE sherlock::daemon CLI11::CLI11)
+set_target_properties(sherlockd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS sherlockd RUNTIME DESTINATION bin)

@@ -1,0 +1,126 @@
+#include "server/daemon/continuous_loop.h"
+
+#include <algorithm>
+#include <condition_variable>
+
+namespace sherlock {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr size_t kWindow = 32;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+ContinuousLoop::ContinuousLoop(std::unique_ptr<FrameSource> source, const Pipeline& pipeline,
+                               Executor& executor, double rate_hz, int annotator_timeout_ms,
+                               CasConsumer consumer)
+    : source_(std::move(source)),
+      pipeline_(pipeline),
+      executor_(executor),
+      rate_hz_(rate_hz),
+      annotator_timeout_ms_(annotator_timeout_ms),
+      consumer_(std::move(consumer)) {
+  stats_.target_rate_hz = rate_hz;
+}
+
+ContinuousLoop::~ContinuousLoop() { Stop(); }
+
+void ContinuousLoop::Start() {
+  thread_ = std::jthread([this](const std::stop_token& stop) { Run(stop); });
+}
+
+void ContinuousLoop::Stop() {
+  if (thread_.joinable()) {
+    thread_.request_stop();
+    thread_.join();
+  }
+}
+
+std::shared_ptr<const Cas> ContinuousLoop::latest() const {
+  std::lock_guard lock(mu_);
+  return latest_;
+}
+
+LoopStats ContinuousLoop::stats() const {
+  std::lock_guard lock(mu_);
+  LoopStats s = stats_;
+  for (const auto& [name, v] : recent_ms_) s.median_ms[name] = Median(v);
+  if (latest_ != nullptr) {
+    s.latest_frame_age_s = static_cast<double>(NowNs() - latest_->frame().stamp_ns) * 1e-9;
+  }
+  const auto now = Clock::now();
+  size_t in_window = 0;
+  for (const auto& t : recent_starts_) in_window += (now - t < std::chrono::seconds(3)) ? 1 : 0;
+  s.achieved_rate_hz = static_cast<double>(in_window) / 3.0;
+  return s;
+}
+
+void ContinuousLoop::Iterate(const std::stop_token& stop) {
+  auto next = source_->Next();
+  if (!next.ok()) {
+    std::lock_guard lock(mu_);
+    stats_.source_state = next.status().code() == StatusCode::kOutOfRange
+                              ? "ended"
+                              : "error: " + next.status().message();
+    return;
+  }
+  auto cas = std::make_shared<Cas>(*next);
+  ExecutionOptions options;
+  options.step_timeout = std::chrono::milliseconds(annotator_timeout_ms_);
+  options.frame_deadline =
+      Clock::now() +
+      std::chrono::milliseconds(static_cast<int>(std::max(1000.0, 4000.0 / rate_hz_)));
+  options.stop = stop;
+  const FrameReport report = executor_.Run(pipeline_, *cas, options);
+  std::shared_ptr<const Cas> done = std::move(cas);
+  if (consumer_) consumer_(done, report);
+  std::lock_guard lock(mu_);
+  latest_ = done;
+  ++stats_.frames;
+  stats_.source_state = "running";
+  for (const auto& s : report.steps) {
+    auto& v = recent_ms_[s.annotator];
+    v.push_back(s.duration_ms);
+    if (v.size() > kWindow) v.erase(v.begin());
+  }
+}
+
+void ContinuousLoop::Run(const std::stop_token& stop) {
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz_));
+  auto tick = Clock::now();
+  std::mutex sleep_mu;
+  std::condition_variable_any sleep_cv;
+  while (!stop.stop_requested()) {
+    {
+      std::lock_guard lock(mu_);
+      recent_starts_.push_back(Clock::now());
+      while (recent_starts_.size() > 200) recent_starts_.erase(recent_starts_.begin());
+    }
+    Iterate(stop);
+    tick += period;
+    const auto now = Clock::now();
+    if (now > tick) {  // overran: skip the missed periods instead of running them late
+      const auto missed = (now - tick) / period + 1;
+      tick += missed * period;
+      std::lock_guard lock(mu_);
+      stats_.skipped += static_cast<uint64_t>(missed);
+    }
+    std::unique_lock lock(sleep_mu);
+    sleep_cv.wait_until(lock, stop, tick, [] { return false; });
+  }
+}
+
+}  // namespace sherlock

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "engine/pipeline/executor.h"
+#include "engine/sources/frame_source.h"
+
+namespace sherlock {
+
+/// Health of the loop, for the Status topic.
+struct LoopStats {
+  double target_rate_hz = 0;
+  double achieved_rate_hz = 0;  // over the last few seconds
+  uint64_t frames = 0;
+  uint64_t skipped = 0;                     // periods missed because an iteration overran
+  std::string source_state = "starting";    // "running", "ended", or the source's error
+  double latest_frame_age_s = -1;           // since the latest processed frame's stamp; -1: none
+  std::map<std::string, double> median_ms;  // per annotator, over the last 32 frames
+};
+
+/// Called on the loop thread after each frame with the analysed Cas.
+using CasConsumer = std::function<void(const std::shared_ptr<const Cas>&, const FrameReport&)>;
+
+/// Runs the continuous pipeline on frames from a source at a fixed rate, on a thread of its own.
+/// Policy: an iteration that overruns its period does not queue the missed periods; the next one
+/// starts at the next period boundary and the missed ones are counted as skipped.
+/// Thread-safety: latest() and stats() may be called from any thread.
+class ContinuousLoop {
+ public:
+  ContinuousLoop(std::unique_ptr<FrameSource> source, const Pipeline& pipeline, Executor& executor,
+                 double rate_hz, int annotator_timeout_ms, CasConsumer consumer);
+  ~ContinuousLoop();  // stops and joins
+
+  void Start();
+  void Stop();
+
+  /// The latest analysed Cas (null before the first frame).
+  std::shared_ptr<const Cas> latest() const;
+  LoopStats stats() const;
+
+ private:
+  void Run(const std::stop_token& stop);
+  void Iterate(const std::stop_token& stop);
+
+  std::unique_ptr<FrameSource> source_;
+  const Pipeline& pipeline_;
+  Executor& executor_;
+  double rate_hz_;
+  int annotator_timeout_ms_;
+  CasConsumer consumer_;
+
+  mutable std::mutex mu_;
+  std::shared_ptr<const Cas> latest_;
+  LoopStats stats_;
+  std::map<std::string, std::vector<double>> recent_ms_;
+  std::vector<std::chrono::steady_clock::time_point> recent_starts_;
+  std::jthread thread_;
+};
+
+}  // namespace sherlock

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/base/result.h"
+
+namespace sherlock {
+
+/// Where frames come from.
+struct SourceConfig {
+  /// scene (built-in synthetic scene), pcd, robosherlock (a folder like the sample), tum, dds
+  /// (the Frame topic). Default: scene.
+  std::string type = "scene";
+  /// Built-in scene name, for type scene. Default: breakfast.
+  std::string scene = "breakfast";
+  /// File or folder, for pcd, robosherlock and tum. Default: empty.
+  std::string path;
+  /// Seed of the synthetic sensor noise. Default: 1.
+  int seed = 1;
+  /// Frames rendered once and replayed in a loop for a static scene, for type scene. Default: 8.
+  int cached_frames = 8;
+};
+
+struct QueryConfig {
+  /// Threads answering queries. Default: 4.
+  int workers = 4;
+  /// Queries waiting for a worker before new ones are answered "busy". Default: 256.
+  int max_queued = 256;
+  /// Deadline of a query that gives none, in ms. Default: 5000.
+  int default_deadline_ms = 5000;
+};
+
+struct DdsConfig {
+  /// DDS domain id. Default: 0.
+  int domain = 0;
+  /// Cyclone XML file; empty means the built-in loopback-only configuration. Default: empty.
+  std::string config_file;
+};
+
+/// sherlockd's configuration (config/sherlockd.yaml documents every key).
+struct DaemonConfig {
+  SourceConfig source;
+  /// Continuous pipeline: a name under config/pipelines or a path. Default: continuous.
+  std::string pipeline = "continuous";
+  /// Rate of the continuous loop in Hz, 0.1 to 30. Default: 10.
+  double rate_hz = 10.0;
+  /// Budget of each annotator in ms; past it the annotator is told to stop. Default: 200.
+  int annotator_timeout_ms = 200;
+  /// Robot description: a name under config/robots or a path. Default: pr2.
+  std::string robot = "pr2";
+  /// Semantic map file; empty for none. Default: empty.
+  std::string semantic_map;
+  /// Ontology files for the knowledge base; empty for the built-in set. Default: empty.
+  std::vector<std::string> knowledge_base;
+  /// Folder for the persisted belief state; empty disables persistence. Default: empty.
+  std::string persistence_dir;
+  QueryConfig queries;
+  DdsConfig dds;
+  /// The `belief:` section as YAML text, parsed by the belief state's own options. Default: "".
+  std::string belief_yaml;
+};
+
+/// Parses the YAML text of a config; errors name `source` (the file), the key and what is wrong.
+Result<DaemonConfig> ParseDaemonConfig(const std::string& yaml_text, const std::string& source);
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path);
+
+}  // namespace sherlock
