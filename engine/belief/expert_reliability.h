@@ -1,0 +1,53 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/base/result.h"
+#include "engine/belief/belief_object.h"
+#include "engine/belief/observation.h"
+
+namespace sherlock {
+
+/// How far each expert can be trusted, learned from labelled data: for every annotation type and
+/// source, a confusion table of the word it said against the true word. Fusion treats the experts
+/// as independent given the true value (the paper's probabilistic ensemble, naive-Bayes form) and
+/// sums their log-likelihoods over experts and frames.
+/// Thread-safety: const methods may run concurrently; Learn() and Load() need exclusive access.
+class ExpertReliabilities {
+ public:
+  /// Accuracy assumed for an expert without a learned table. Default: 0.7.
+  explicit ExpertReliabilities(double default_accuracy = 0.7)
+      : default_accuracy_(default_accuracy) {}
+
+  /// Counts one labelled example: `source` said `said` for `type` where the truth is `truth`.
+  void Learn(const std::string& type, const std::string& source, const std::string& said,
+             const std::string& truth);
+
+  /// log P(expert says `said` | truth is `truth`), Laplace-smoothed over the type's words.
+  double LogLikelihood(const std::string& type, const std::string& source, const std::string& said,
+                       const std::string& truth) const;
+  /// The share of learned examples the expert got right; default_accuracy when it has none.
+  double Accuracy(const std::string& type, const std::string& source) const;
+  /// Every word seen for `type` (said or true), sorted.
+  std::vector<std::string> Domain(const std::string& type) const;
+  /// Sources with a learned table for `type`.
+  std::vector<std::string> Sources(const std::string& type) const;
+
+  /// Adds the evidence of `vote` to `attribute` and recomputes its value and confidence.
+  void Accumulate(const ExpertVote& vote, FusedAttribute* attribute) const;
+
+  /// YAML: {<type>: {<source>: {<truth>: {<said>: count}}}}. Save writes atomically.
+  Status Save(const std::string& path) const;
+  static Result<ExpertReliabilities> Load(const std::string& path);
+
+ private:
+  // counts_[type][source][truth][said]
+  using Table = std::map<std::string, std::map<std::string, double>>;
+  std::map<std::string, std::map<std::string, Table>> counts_;
+  std::map<std::string, std::map<std::string, int>> domain_;  // type -> word -> 1
+  double default_accuracy_;
+};
+
+}  // namespace sherlock

@@ -1,0 +1,6 @@
+sherlock_test(belief_test
+              SOURCES belief_state_test.cc frame_filter_test.cc expert_reliability_test.cc
+                      belief_options_test.cc
+              LIBS sherlock::belief yaml-cpp)
+# Forks children and SIGKILLs them: its own target so that sanitizer stages can treat it apart.
+sherlock_test(belief_store_test SOURCES belief_store_test.cc LIBS sherlock::belief)
