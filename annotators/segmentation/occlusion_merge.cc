@@ -240,4 +240,43 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
   }
 }
 
+void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
+                           std::vector<ClusterPart>& parts) {
+  constexpr float kReach_m = 0.05f;  // beyond twice the larger part's RMS radius
+  // Smallest first, so that the pieces of a handle gather before the handle joins the body.
+  std::vector<size_t> order(parts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return parts[a].pixels.size() < parts[b].pixels.size();
+  });
+  for (size_t f : order) {
+    ClusterPart& fragment = parts[f];
+    if (fragment.pixels.empty() || fragment.pixels.size() >= fragment_points) continue;
+    int best = -1;
+    float best_distance = 1e9f;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      const ClusterPart& big = parts[p];
+      if (p == f || big.support != fragment.support || big.pixels.size() <= fragment.pixels.size()) {
+        continue;
+      }
+      const float overlap = std::min(big.top_height_m, fragment.top_height_m) -
+                            std::max(big.bottom_height_m, fragment.bottom_height_m);
+      if (overlap < 0.5f * (fragment.top_height_m - fragment.bottom_height_m)) continue;
+      const float distance = (big.footprint_uv_m - fragment.footprint_uv_m).norm();
+      if (distance < 2.f * big.footprint_radius_m + kReach_m && distance < best_distance) {
+        best = static_cast<int>(p);
+        best_distance = distance;
+      }
+    }
+    if (best < 0) continue;
+    ClusterPart& big = parts[best];
+    big.pixels.insert(big.pixels.end(), fragment.pixels.begin(), fragment.pixels.end());
+    big.top_height_m = std::max(big.top_height_m, fragment.top_height_m);
+    big.bottom_height_m = std::min(big.bottom_height_m, fragment.bottom_height_m);
+    fragment.pixels.clear();
+    fragment.row_max = -1;
+    RefreshPixelStats(cloud, big);
+  }
+}
+
 }  // namespace sherlock

@@ -52,4 +52,11 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
 void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts);
 
+/// Joins each fragment smaller than `fragment_points`, smallest first, to the nearest larger part
+/// on its support
+/// whose footprint centre is within twice that part's RMS radius plus 5 cm and whose height range
+/// covers most of the fragment's: a mug's handle, cut off by the depth jump through it.
+void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
+                           std::vector<ClusterPart>& parts);
+
 }  // namespace sherlock

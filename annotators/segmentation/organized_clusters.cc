@@ -78,7 +78,8 @@ const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
            {"merge_creases", ParameterType::kBool, true,
             "join parts cut by a concave crease that agree in colour, and small fragments"},
            {"fragment_points", ParameterType::kInt, int64_t{1500},
-            "parts smaller than this, in pixels, join the part they share a crease with"},
+            "parts smaller than this, in pixels, join the part they share a crease with; parts "
+            "below twice this join a nearby larger part"},
            {"max_footprint_radius_m", ParameterType::kDouble, 0.15,
             "clusters spread wider on the support (RMS radius, metres) are walls or furniture"},
            {"merge_occluded", ParameterType::kBool, true,
@@ -236,6 +237,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   if (merge_creases_) MergeSharedFootprints(*cloud, 0.015f, parts);
   if (merge_occluded_) MergeOccludedParts(*cloud, static_cast<size_t>(min_points_), parts);
+  if (merge_creases_) AbsorbNearbyFragments(*cloud, 2 * static_cast<size_t>(fragment_points_), parts);
 
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;

@@ -5,3 +5,34 @@ find_package(benchmark REQUIRED)
 add_executable(query_parse_bench query_parse_bench.cc
                ${PROJECT_SOURCE_DIR}/tests/engine/query/paper_examples.cc)
 target_link_libraries(query_parse_bench PRIVATE sherlock::query benchmark::benchmark)
+
+# The continuous pipeline against the textbook PCL table-top pipeline on the mOSD frames:
+#   continuous_pipeline_bench   (prints both medians per frame and their ratio at the end)
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters segmentation sample_consensus surface
+                                          search kdtree)
+add_executable(continuous_pipeline_bench continuous_pipeline_bench.cc textbook_pcl_pipeline.cc)
+sherlock_warnings(continuous_pipeline_bench)
+target_include_directories(continuous_pipeline_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(continuous_pipeline_bench PRIVATE sherlock::annotators benchmark::benchmark
+                      pcl_common pcl_filters pcl_segmentation pcl_sample_consensus pcl_surface
+                      pcl_search pcl_kdtree)
+target_compile_definitions(continuous_pipeline_bench PRIVATE
+  SHERLOCK_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data" SHERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Frame sources against same-run baselines (renderer vs naive ray casting and the 50 ms budget,
+# PCD loading vs bare PCL, recording reading vs raw bytes):
+#   frames_in_bench --benchmark_repetitions=5
+add_executable(frames_in_bench frames_in_bench.cc)
+sherlock_warnings(frames_in_bench)
+target_include_directories(frames_in_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(frames_in_bench PRIVATE sherlock::engine benchmark::benchmark pcl_common
+                                              pcl_io)
+target_compile_definitions(frames_in_bench PRIVATE
+  SHERLOCK_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# The belief state's consumers for 50 hypotheses against 10,000 objects (target < 2 ms), against
+# a scan of every object in the same run:
+#   belief_consumers_bench --benchmark_repetitions=5
+add_executable(belief_consumers_bench belief_consumers_bench.cc)
+sherlock_warnings(belief_consumers_bench)
+target_link_libraries(belief_consumers_bench PRIVATE sherlock::belief benchmark::benchmark)

@@ -1,0 +1,110 @@
+// The default continuous pipeline (config/pipelines/continuous.yaml) from Frame to annotated Cas
+// against the textbook PCL table-top pipeline, over the 45 mOSD learn frames (VGA, full
+// resolution), in the same run. Each iteration processes the next frame; after the run the median
+// time per frame of each and their ratio are printed.
+//
+//   continuous_pipeline_bench --benchmark_min_time=3
+//   SHERLOCK_BENCH_SEQUENTIAL=1 continuous_pipeline_bench   (annotators one at a time)
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "annotators/register.h"
+#include "engine/pipeline/executor.h"
+#include "engine/sources/pcd_file.h"
+#include "tests/benchmarks/textbook_pcl_pipeline.h"
+
+namespace sherlock {
+namespace {
+
+std::vector<std::shared_ptr<const Frame>>& Frames() {
+  static std::vector<std::shared_ptr<const Frame>> frames;
+  return frames;
+}
+std::map<std::string, std::vector<double>>& PerFrameMs() {
+  static std::map<std::string, std::vector<double>> times;
+  return times;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void BM_ContinuousPipeline(benchmark::State& state) {
+  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  if (!spec.ok()) return state.SkipWithError(spec.status().ToString().c_str());
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  if (!pipeline.ok()) return state.SkipWithError(pipeline.status().ToString().c_str());
+  Executor executor;
+  ExecutionOptions options;
+  options.parallel = std::getenv("SHERLOCK_BENCH_SEQUENTIAL") == nullptr;
+  size_t next = 0, hypotheses = 0;
+  auto& times = PerFrameMs()["continuous"];
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    Cas cas(Frames()[next++ % Frames().size()]);
+    const FrameReport report = executor.Run(*pipeline, cas, options);
+    benchmark::DoNotOptimize(cas.hypotheses().data());
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (!report.ok()) return state.SkipWithError(report.FirstError().ToString().c_str());
+    for (const StepReport& step : report.steps) PerFrameMs()["  " + step.annotator].push_back(step.duration_ms);
+    hypotheses += cas.hypotheses().size();
+  }
+  state.counters["hyps/frame"] = static_cast<double>(hypotheses) / static_cast<double>(next);
+}
+
+void BM_TextbookPclPipeline(benchmark::State& state) {
+  size_t next = 0, clusters = 0;
+  auto& times = PerFrameMs()["textbook"];
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto result = bench::RunTextbookPclPipeline(*Frames()[next++ % Frames().size()]);
+    benchmark::DoNotOptimize(result.data());
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    clusters += result.size();
+  }
+  state.counters["clusters/frame"] = static_cast<double>(clusters) / static_cast<double>(next);
+}
+
+BENCHMARK(BM_ContinuousPipeline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_TextbookPclPipeline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+}  // namespace sherlock
+
+int main(int argc, char** argv) {
+  using namespace sherlock;
+  const std::string folder = std::string(SHERLOCK_DATA_DIR) + "/mosd-learn";
+  for (int i = 0; i <= 44; ++i) {
+    auto frame = LoadPcdFrame(folder + "/learn" + std::to_string(i) + ".pcd");
+    if (!frame.ok()) {
+      std::fprintf(stderr, "continuous_pipeline_bench: %s\n", frame.status().ToString().c_str());
+      return 1;
+    }
+    Frames().push_back(std::make_shared<const Frame>(std::move(frame).value()));
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nmedian per frame of each step of the continuous pipeline (ms):\n");
+  for (const auto& [name, times] : PerFrameMs()) {
+    if (name.rfind("  ", 0) == 0) std::printf("%-28s %8.3f\n", name.c_str(), Median(times));
+  }
+  const double ours = Median(PerFrameMs()["continuous"]);
+  const double textbook = Median(PerFrameMs()["textbook"]);
+  std::printf("\nmedian per mOSD frame: continuous %.2f ms, textbook PCL %.2f ms, "
+              "textbook / continuous = %.2fx\n",
+              ours, textbook, ours > 0 ? textbook / ours : 0.0);
+  return 0;
+}
