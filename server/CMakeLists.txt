@@ -26,6 +26,10 @@ endfunction()
 sherlock_helper(pipeline offline/pipeline_main.cc)
 sherlock_helper(annotators offline/annotators_main.cc)
 sherlock_helper(evaluate offline/evaluate_main.cc)
+sherlock_helper(analyze offline/analyze_main.cc)
+target_link_libraries(sherlock-analyze PRIVATE nlohmann_json::nlohmann_json opencv_core
+                                               opencv_imgproc opencv_imgcodecs)
+target_include_directories(sherlock-analyze SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 sherlock_helper(kb offline/kb_main.cc)
 sherlock_helper(plan offline/plan_main.cc)
 

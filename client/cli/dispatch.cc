@@ -18,6 +18,7 @@ const std::vector<HelperCommand>& HelperCommands() {
       {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
       {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
       {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
+      {"analyze", "run a pipeline in-process on one input and print its hypotheses as JSON"},
   };
   return commands;
 }

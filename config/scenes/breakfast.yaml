@@ -4,7 +4,7 @@
 name: breakfast
 seed: 7
 camera: {position: [0.0, -0.55, 1.55], look_at: [0.0, 0.3, 0.85]}
-room: {floor: grey, wall: white}
+room: {floor: grey, wall: white, back_wall_y: 0.62}
 supports:
   - id: counter
     kind: table

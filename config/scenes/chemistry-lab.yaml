@@ -3,7 +3,7 @@
 name: chemistry-lab
 seed: 11
 camera: {position: [0.0, -0.5, 1.5], look_at: [0.0, 0.3, 0.9]}
-room: {floor: grey, wall: white}
+room: {floor: grey, wall: white, back_wall_y: 0.66}
 supports:
   - id: bench
     kind: table

@@ -7,15 +7,14 @@
 namespace sherlock {
 namespace {
 
-// Copies of config/scenes/*.yaml (tests/engine/scene checks that they are equal).
-constexpr char kBreakfastYaml[] =
-    R"yaml(# The paper's breakfast table: a kitchen counter with drawers below it, and on it a cereal box, a
+// Copies of config/scenes/*.yaml, made by engine/scene/embed_scenes.py.
+constexpr char kBreakfastYaml[] = R"yaml(# The paper's breakfast table: a kitchen counter with drawers below it, and on it a cereal box, a
 # juice carton, a plate with a bowl on it, a cup, a knife and a spoon lying flat, and a glass.
 # World frame: z up, metres; the counter's front faces -y, where the robot stands.
 name: breakfast
 seed: 7
 camera: {position: [0.0, -0.55, 1.55], look_at: [0.0, 0.3, 0.85]}
-room: {floor: grey, wall: white}
+room: {floor: grey, wall: white, back_wall_y: 0.62}
 supports:
   - id: counter
     kind: table
@@ -62,13 +61,12 @@ episode:
     - {t: 10.0, action: remove, object: juice}
 )yaml";
 
-constexpr char kChemistryLabYaml[] =
-    R"yaml(# A chemistry-lab bench (the paper's pipetting scenario): bottles with caps, a tube rack with
+constexpr char kChemistryLabYaml[] = R"yaml(# A chemistry-lab bench (the paper's pipetting scenario): bottles with caps, a tube rack with
 # tubes, a pipette tip box and a pipette. World frame: z up, metres; the bench front faces -y.
 name: chemistry-lab
 seed: 11
 camera: {position: [0.0, -0.5, 1.5], look_at: [0.0, 0.3, 0.9]}
-room: {floor: grey, wall: white}
+room: {floor: grey, wall: white, back_wall_y: 0.66}
 supports:
   - id: bench
     kind: table
@@ -94,8 +92,7 @@ objects:
      at: [0.55, 0.5]}
 )yaml";
 
-constexpr char kSupermarketShelfYaml[] =
-    R"yaml(# A supermarket shelf: four shelf floors with products in facings, and price tags with barcodes
+constexpr char kSupermarketShelfYaml[] = R"yaml(# A supermarket shelf: four shelf floors with products in facings, and price tags with barcodes
 # as thin strips on the floors' front edges. World frame: z up, metres; the shelf faces -y.
 name: supermarket-shelf
 seed: 13

@@ -148,7 +148,9 @@ class Builder {
     Color(room, "floor", where, "grey");
     Color(room, "wall", where, "white");
     AddFurniture("Floor", floor, {0, 0, -0.025}, {12, 12, 0.05}, false);
-    AddFurniture("Wall", wall, {0, 3.0, 1.5}, {12, 0.05, 3}, false);
+    // The back wall: far behind by default; a kitchen counter stands against it.
+    const double back_y = Number(room, "back_wall_y", where, 3.0);
+    AddFurniture("Wall", wall, {0, back_y + 0.025, 1.5}, {12, 0.05, 3}, false);
     AddFurniture("Wall", wall, {-3.5, 0, 1.5}, {0.05, 12, 3}, false);
     AddFurniture("Wall", wall, {3.5, 0, 1.5}, {0.05, 12, 3}, false);
   }
