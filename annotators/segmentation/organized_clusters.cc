@@ -241,6 +241,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
 
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
+    ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
     if (part.top_height_m < min_object_height_m_) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     std::sort(part.pixels.begin(), part.pixels.end());

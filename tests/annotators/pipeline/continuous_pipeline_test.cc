@@ -78,6 +78,56 @@ TEST(ContinuousPipeline, RoboSherlockSample) {
     std::printf("  hull_W %.3f %.3f %.3f .. %.3f %.3f %.3f\n", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
   }
   Print(cas);
+
+  // The counter (z = 0.86 m in the map) is the largest support, not the drawer fronts.
+  const SupportPlane& counter = planes->planes.front();
+  const Eigen::Vector3d n_W = X_WC.rotation() * counter.normal_C.cast<double>();
+  EXPECT_GT(n_W.z(), 0.99);
+  EXPECT_NEAR((X_WC * counter.centroid_C.cast<double>()).z(), 0.86, 0.03);
+  EXPECT_TRUE(planes->up_from_pose);
+
+  // The juice carton, the cereal box and the plate with the bowl, by their world position on
+  // the counter (measured in the frame), size and the README's colours and shapes.
+  auto find = [&](double x, double y) -> const Hypothesis* {
+    for (const Hypothesis& h : cas.hypotheses()) {
+      const Pose* p = h.Get<Pose>();
+      if (p != nullptr && p->has_world &&
+          (p->X_WO.translation().head<2>() - Eigen::Vector2d(x, y)).norm() < 0.06) {
+        return &h;
+      }
+    }
+    return nullptr;
+  };
+  const Hypothesis* juice = find(1.60, 1.02);
+  const Hypothesis* cereal = find(1.62, 0.88);
+  const Hypothesis* plate = find(1.43, 0.83);
+  ASSERT_NE(juice, nullptr);
+  ASSERT_NE(cereal, nullptr);
+  ASSERT_NE(plate, nullptr);
+  EXPECT_EQ(cereal->Get<SemanticColor>()->color, "green");
+  EXPECT_EQ(cereal->Get<Shape>()->shape, "box");
+  EXPECT_NEAR(cereal->Get<Geometry>()->extent_m.z(), 0.225, 0.02);
+  EXPECT_EQ(juice->Get<Shape>()->shape, "box");
+  EXPECT_NEAR(juice->Get<Geometry>()->extent_m.z(), 0.25, 0.02);
+  const auto& juice_shares = juice->Get<SemanticColor>()->shares;
+  EXPECT_GT(juice_shares.at("black") + juice_shares.at("green") + juice_shares.at("white") +
+                juice_shares.at("red"),
+            0.6);  // dark green, white and red
+  EXPECT_EQ(plate->Get<SemanticColor>()->color, "white");
+  EXPECT_EQ(plate->Get<Shape>()->shape, "round");
+  // The plate (27 cm) with the bowl and the spoon in it, which sticks out over the rim.
+  EXPECT_GT(plate->Get<Geometry>()->extent_m.head<2>().maxCoeff(), 0.25);
+  EXPECT_LT(plate->Get<Geometry>()->extent_m.head<2>().maxCoeff(), 0.36);
+  for (const Hypothesis* h : {juice, cereal, plate}) {
+    ASSERT_NE(h->Get<Location>(), nullptr);
+    EXPECT_EQ(h->Get<Location>()->region, "counter_top");
+    EXPECT_EQ(h->Get<Location>()->relation, "on");
+  }
+  // Frame facts.
+  ASSERT_NE(cas.scene().Get<BlurScore>(), nullptr);
+  EXPECT_GT(cas.scene().Get<BlurScore>()->laplacian_variance, 10.0);
+  ASSERT_NE(cas.scene().Get<CameraMotion>(), nullptr);
+  EXPECT_EQ(cas.scene().Get<CameraMotion>()->translation_m, 0.0);  // the first frame
 }
 
 TEST(ContinuousPipeline, PclMugScene) {
@@ -98,6 +148,14 @@ TEST(ContinuousPipeline, PclMugScene) {
                 p.normal_C.z(), p.offset_m, p.inlier_pixels.size());
   }
   Print(cas);
+
+  // The support is the table, not the larger wall: up in the camera frame points against y.
+  EXPECT_LT(planes->planes.front().normal_C.y(), -0.7);
+  ASSERT_EQ(cas.hypotheses().size(), 1u);
+  const Hypothesis& mug = cas.hypotheses().front();
+  EXPECT_NEAR(mug.Get<Geometry>()->extent_m.z(), 0.098, 0.02);
+  EXPECT_EQ(mug.Get<Shape>()->shape, "round");
+  EXPECT_EQ(mug.Get<Cluster>()->support_index, 0);
 }
 
 }  // namespace

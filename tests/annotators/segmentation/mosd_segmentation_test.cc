@@ -61,19 +61,46 @@ const MosdSummary& Find(const std::vector<std::pair<std::string, MosdSummary>>& 
   return none;
 }
 
-TEST(MosdSegmentation, HeldOutScenesKeepTheirFigures) {
+// Figures reached when the parameters were frozen (odd scenes: recall 0.964, precision 0.964;
+// boxes 0.944/1.0, stacked 1.0/1.0, occluded 1.0/1.0, cylindric 0.95/0.905), as floors.
+TEST(MosdSegmentation, FiguresDoNotSlideBack) {
   const auto results = RunAll();
   ASSERT_EQ(results.size(), 45u);
-  const auto odd = SummarizeMosd(results, [](int i) { return i % 2 == 1; });
   struct Floor {
     const char* category;
     double recall, precision;
   };
-  for (const Floor& f : {Floor{"all", 0.0, 0.0}}) {
+  const auto odd = SummarizeMosd(results, [](int i) { return i % 2 == 1; });
+  for (const Floor& f : {Floor{"all", 0.96, 0.96}, Floor{"boxes", 0.94, 1.0},
+                         Floor{"stacked", 1.0, 1.0}, Floor{"occluded", 1.0, 1.0},
+                         Floor{"cylindric", 0.95, 0.90}}) {
     const MosdSummary& s = Find(odd, f.category);
-    EXPECT_GE(s.counts.recall(), f.recall) << f.category;
-    EXPECT_GE(s.counts.precision(), f.precision) << f.category;
+    EXPECT_GE(s.counts.recall(), f.recall) << "odd scenes, " << f.category;
+    EXPECT_GE(s.counts.precision(), f.precision) << "odd scenes, " << f.category;
   }
+  EXPECT_GE(Find(odd, "all").exact_share(), 0.81);
+  const auto even = SummarizeMosd(results, [](int i) { return i % 2 == 0; });
+  EXPECT_GE(Find(even, "all").counts.recall(), 0.96);
+  EXPECT_GE(Find(even, "all").counts.precision(), 0.94);
+}
+
+TEST(MosdCategory, FollowsTheDatasetsNumbering) {
+  EXPECT_EQ(MosdCategory(0), "boxes");
+  EXPECT_EQ(MosdCategory(16), "boxes");
+  EXPECT_EQ(MosdCategory(17), "stacked");
+  EXPECT_EQ(MosdCategory(25), "occluded");
+  EXPECT_EQ(MosdCategory(33), "cylindric");
+  EXPECT_EQ(MosdCategory(45), "");
+}
+
+TEST(MatchCentroids, IsOneToOneWithinTheDistance) {
+  const std::vector<Eigen::Vector3d> truth{{0, 0, 1}, {0.2, 0, 1}};
+  const std::vector<Eigen::Vector3d> hyps{{0.01, 0, 1}, {0.02, 0, 1}, {0.5, 0, 1}};
+  const MatchCounts c = MatchCentroids(truth, hyps, 0.05);
+  EXPECT_EQ(c.truth, 2);
+  EXPECT_EQ(c.hypotheses, 3);
+  EXPECT_EQ(c.matched, 1);  // both near hypotheses compete for the first object
+  EXPECT_DOUBLE_EQ(c.recall(), 0.5);
 }
 
 }  // namespace
