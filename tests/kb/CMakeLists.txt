@@ -4,3 +4,4 @@ sherlock_test(knowledge_base_test SOURCES knowledge_base_test.cc LIBS sherlock::
 sherlock_test(capability_ontology_test SOURCES capability_ontology_test.cc
               LIBS sherlock::kb sherlock::annotators)
 sherlock_test(planner_test SOURCES planner_test.cc LIBS sherlock::kb sherlock::annotators)
+sherlock_test(matcher_test SOURCES matcher_test.cc LIBS sherlock::kb)
