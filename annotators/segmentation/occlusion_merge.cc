@@ -50,6 +50,13 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const
   return checked > 0 && split >= kMinRows && split >= kMinRowShare * checked;
 }
 
+constexpr float kChromaAgreement = 0.035f;  // normalised r, g distance of one object's parts
+
+Eigen::Vector2f Chroma(const Eigen::Vector3f& rgb) {
+  const float sum = std::max(1.f, rgb.sum());
+  return {rgb.x() / sum, rgb.y() / sum};
+}
+
 // Recomputes centroid and row extents after a merge, keeping the support-relative figures.
 void RefreshPixelStats(const OrganizedCloud& cloud, ClusterPart& part) {
   const ClusterPart saved = part;
@@ -157,7 +164,6 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
                           std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts) {
   constexpr int kMinSharedBoundary = 12;
-  constexpr float kChromaAgreement = 0.035f;
   const int w = cloud.width, h = cloud.height;
   std::map<std::pair<int, int>, int> shared;
   auto touch = [&](size_t a, size_t b) {
@@ -174,10 +180,6 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
       touch(i, i + w);
     }
   }
-  auto chroma = [](const Eigen::Vector3f& rgb) -> Eigen::Vector2f {
-    const float sum = std::max(1.f, rgb.sum());
-    return {rgb.x() / sum, rgb.y() / sum};
-  };
   UnionFind groups(static_cast<int>(parts.size()));
   for (const auto& [pair, count] : shared) {
     if (count < kMinSharedBoundary) continue;
@@ -185,7 +187,7 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
     const ClusterPart& b = parts[pair.second];
     if (a.support != b.support) continue;
     const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points;
-    const bool same_colour = (chroma(a.mean_rgb) - chroma(b.mean_rgb)).norm() < kChromaAgreement;
+    const bool same_colour = (Chroma(a.mean_rgb) - Chroma(b.mean_rgb)).norm() < kChromaAgreement;
     if (fragment || same_colour) groups.Join(pair.first, pair.second);
   }
   for (size_t p = 0; p < parts.size(); ++p) {
@@ -262,6 +264,11 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       const float overlap = std::min(big.top_height_m, fragment.top_height_m) -
                             std::max(big.bottom_height_m, fragment.bottom_height_m);
       if (overlap < 0.5f * (fragment.top_height_m - fragment.bottom_height_m)) continue;
+      // A different colour is a different small object (a cup beside a plate), unless tiny.
+      const bool tiny = 4 * fragment.pixels.size() < fragment_points;
+      if (!tiny && (Chroma(big.mean_rgb) - Chroma(fragment.mean_rgb)).norm() > kChromaAgreement) {
+        continue;
+      }
       const float distance = (big.footprint_uv_m - fragment.footprint_uv_m).norm();
       if (distance < 2.f * big.footprint_radius_m + kReach_m && distance < best_distance) {
         best = static_cast<int>(p);

@@ -55,7 +55,9 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
 /// Joins each fragment smaller than `fragment_points`, smallest first, to the nearest larger part
 /// on its support
 /// whose footprint centre is within twice that part's RMS radius plus 5 cm and whose height range
-/// covers most of the fragment's: a mug's handle, cut off by the depth jump through it.
+/// covers most of the fragment's, and, unless the fragment is below a quarter of
+/// `fragment_points`, whose chromaticity agrees: a mug's handle, cut off by the depth jump through
+/// it, but not a cup beside a plate.
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
                            std::vector<ClusterPart>& parts);
 

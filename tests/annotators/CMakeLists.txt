@@ -5,3 +5,5 @@ sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
               LIBS sherlock::annotators)
 sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
               LIBS sherlock::annotators)
+sherlock_test(synthetic_scenes_test SOURCES pipeline/synthetic_scenes_test.cc
+              LIBS sherlock::annotators)

@@ -1,0 +1,118 @@
+// The default continuous pipeline on the synthetic renderer's built-in scenes (engine/scene), with
+// render seeds never used while tuning: object recall and precision for objects of 3 cm and more
+// (every extent), and the colour, shape and size words against the scene's ground truth.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "annotators/evaluation/object_matching.h"
+#include "annotators/register.h"
+#include "engine/cas/annotations.h"
+#include "engine/pipeline/executor.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/renderer.h"
+
+namespace sherlock {
+namespace {
+
+struct Tally {
+  int truth = 0, hypotheses = 0, matched = 0, color = 0, shape = 0, size = 0;
+};
+
+// Counts one rendered frame into `tally`; prints the objects that went wrong.
+void Score(const Frame& frame, const Cas& cas, const Scene& scene, Tally& tally) {
+  std::map<uint16_t, const SceneObject*> by_label;
+  for (const SceneObject& o : scene.objects) by_label[o.label] = &o;
+  // Centroids of the visible, depth-valid pixels of each object that is 3 cm or more every way.
+  std::map<uint16_t, std::pair<Eigen::Vector3d, int>> sums;
+  const LabelImage& labels = frame.ground_truth->labels;
+  for (int y = 0; y < labels.height(); ++y) {
+    for (int x = 0; x < labels.width(); ++x) {
+      const uint16_t l = labels.at(x, y);
+      const float z = frame.depth_m.at(x, y);
+      if (l == 0 || !(z > 0.f) || by_label.count(l) == 0) continue;
+      auto& [sum, count] = sums[l];
+      if (count == 0) sum.setZero();
+      sum += frame.intrinsics.Unproject(static_cast<float>(x), static_cast<float>(y), z).cast<double>();
+      ++count;
+    }
+  }
+  std::vector<Eigen::Vector3d> truth;
+  std::vector<const SceneObject*> objects;
+  for (const auto& [label, acc] : sums) {
+    const SceneObject* o = by_label[label];
+    if (o->extent_m.minCoeff() < 0.03 || acc.second < 200) continue;
+    truth.push_back(acc.first / acc.second);
+    objects.push_back(o);
+  }
+  const std::vector<Eigen::Vector3d> hyps = HypothesisCentroids(cas);
+  const MatchCounts counts = MatchCentroids(truth, hyps, 0.05);
+  tally.truth += counts.truth;
+  tally.hypotheses += counts.hypotheses;
+  tally.matched += counts.matched;
+  // Attribute check: the nearest hypothesis of each matched object.
+  for (size_t t = 0; t < truth.size(); ++t) {
+    int best = -1;
+    double best_d = 0.05;
+    for (size_t h = 0; h < hyps.size(); ++h) {
+      const double d = (hyps[h] - truth[t]).norm();
+      if (d < best_d) best_d = d, best = static_cast<int>(h);
+    }
+    if (best < 0) {
+      std::printf("  missed %s\n", objects[t]->id.c_str());
+      continue;
+    }
+    const Hypothesis& hyp = cas.hypotheses()[best];
+    const auto* c = hyp.Get<SemanticColor>();
+    const auto* s = hyp.Get<Shape>();
+    const auto* z = hyp.Get<SemanticSize>();
+    const bool color_ok = c && c->color == objects[t]->color_word;
+    const bool shape_ok = s && s->shape == objects[t]->shape;
+    const bool size_ok = z && z->size == objects[t]->size_class;
+    tally.color += color_ok;
+    tally.shape += shape_ok;
+    tally.size += size_ok;
+    if (!color_ok || !shape_ok || !size_ok) {
+      std::printf("  %s: colour %s/%s shape %s/%s size %s/%s\n", objects[t]->id.c_str(),
+                  c ? c->color.c_str() : "-", objects[t]->color_word.c_str(),
+                  s ? s->shape.c_str() : "-", objects[t]->shape.c_str(),
+                  z ? z->size.c_str() : "-", objects[t]->size_class.c_str());
+    }
+  }
+}
+
+TEST(SyntheticScenes, ObjectsAndAttributes) {
+  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  Tally tally;
+  for (const std::string& name : BuiltinSceneNames()) {
+    auto scene = LoadBuiltinScene(name);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    for (uint64_t seed : {9001u, 9002u, 9003u}) {
+      auto frame = std::make_shared<const Frame>(
+          SceneRenderer::Render(*scene, scene->DefaultCameraPose(), seed));
+      Cas cas(frame);
+      const FrameReport report = executor.Run(*pipeline, cas);
+      ASSERT_TRUE(report.ok()) << report.FirstError();
+      std::printf("%s seed %llu\n", name.c_str(), static_cast<unsigned long long>(seed));
+      Score(*frame, cas, *scene, tally);
+    }
+  }
+  std::printf("objects %d hypotheses %d matched %d colour %d shape %d size %d\n", tally.truth,
+              tally.hypotheses, tally.matched, tally.color, tally.shape, tally.size);
+  ASSERT_GT(tally.truth, 0);
+  const double recall = static_cast<double>(tally.matched) / tally.truth;
+  const double precision = static_cast<double>(tally.matched) / std::max(1, tally.hypotheses);
+  std::printf("recall %.3f precision %.3f colour %.3f shape %.3f size %.3f\n", recall, precision,
+              static_cast<double>(tally.color) / std::max(1, tally.matched),
+              static_cast<double>(tally.shape) / std::max(1, tally.matched),
+              static_cast<double>(tally.size) / std::max(1, tally.matched));
+}
+
+}  // namespace
+}  // namespace sherlock
