@@ -44,7 +44,10 @@ void ApplyKinectModel(const KinectModel& model, uint64_t seed, const DepthImage&
         Rgb8& c = (*rgb)[i];
         const uint64_t cb = SplitMix64(bits);
         const auto jitter = [&](uint8_t v, int k) {
-          const int n = static_cast<int>((cb >> (16 * k)) % rgb_span) - model.rgb_noise;
+          // A uniform integer in [0, span) by multiply and shift (no division per pixel).
+          const auto u16 = static_cast<uint32_t>((cb >> (16 * k)) & 0xffff);
+          const int n =
+              static_cast<int>((u16 * static_cast<uint32_t>(rgb_span)) >> 16) - model.rgb_noise;
           return static_cast<uint8_t>(std::clamp(v + n, 0, 255));
         };
         c = {jitter(c.r, 0), jitter(c.g, 1), jitter(c.b, 2)};

@@ -15,26 +15,52 @@ constexpr float kMixedDepthM = 0.03f;
 
 struct PixelBox {
   int u0 = 0, v0 = 0, u1 = -1, v1 = -1;  // inclusive
+  float z_min_m = 0;                     // no point of the primitive is nearer
 };
 
-// The pixels a primitive can cover: its bounding box's corners projected, or the whole image
-// when a corner is behind the camera.
+// The pixels a primitive can cover: its bounding box clipped by the near plane (corners in front
+// of it, and where its edges cross it), projected. Empty when the box lies behind the plane.
+// Clipping matters: floors and walls reach behind the camera but cover only part of the image.
 PixelBox ScreenBox(const Primitive& p, const Eigen::Isometry3f& X_CP, const Intrinsics& k) {
-  PixelBox box{0, 0, k.width - 1, k.height - 1};
-  float u_min = 1e9f, u_max = -1e9f, v_min = 1e9f, v_max = -1e9f;
-  // Cup handles and bottle caps stay inside their own primitive's box, so its corners suffice.
+  Eigen::Vector3f corners_C[8];
   for (int c = 0; c < 8; ++c) {
     const Eigen::Vector3f corner_P((c & 1 ? 1 : -1) * p.half_extent_m.x(),
                                    (c & 2 ? 1 : -1) * p.half_extent_m.y(),
                                    (c & 4 ? 1 : -1) * p.half_extent_m.z());
-    const Eigen::Vector3f p_C = X_CP * corner_P;
-    if (p_C.z() < kNearM) return box;
+    corners_C[c] = X_CP * corner_P;
+  }
+  float u_min = 1e9f, u_max = -1e9f, v_min = 1e9f, v_max = -1e9f;
+  bool any = false;
+  float z_min = 1e9f;
+  const auto add = [&](const Eigen::Vector3f& p_C) {
+    z_min = std::min(z_min, p_C.z());
     const Eigen::Vector2f uv = k.Project(p_C);
     u_min = std::min(u_min, uv.x());
     u_max = std::max(u_max, uv.x());
     v_min = std::min(v_min, uv.y());
     v_max = std::max(v_max, uv.y());
+    any = true;
+  };
+  for (int c = 0; c < 8; ++c) {
+    if (corners_C[c].z() >= kNearM) add(corners_C[c]);
+    for (int bit : {1, 2, 4}) {
+      if ((c & bit) != 0) continue;
+      const Eigen::Vector3f& a = corners_C[c];
+      const Eigen::Vector3f& b = corners_C[c | bit];
+      if ((a.z() < kNearM) != (b.z() < kNearM)) {
+        const float s = (kNearM - a.z()) / (b.z() - a.z());
+        Eigen::Vector3f q = a + s * (b - a);
+        q.z() = kNearM;
+        add(q);
+      }
+    }
   }
+  PixelBox box;  // empty
+  if (!any) return box;
+  box.z_min_m = z_min;
+  u_min = std::max(u_min, -1.0f), v_min = std::max(v_min, -1.0f);
+  u_max = std::min(u_max, static_cast<float>(k.width)),
+  v_max = std::min(v_max, static_cast<float>(k.height));
   box.u0 = std::max(0, static_cast<int>(std::floor(u_min)) - 1);
   box.v0 = std::max(0, static_cast<int>(std::floor(v_min)) - 1);
   box.u1 = std::min(k.width - 1, static_cast<int>(std::ceil(u_max)) + 1);
@@ -81,6 +107,8 @@ void CastPrimitive(const Primitive& p, const Eigen::Isometry3f& X_WC, const Intr
     const float dy = (static_cast<float>(v) - static_cast<float>(k.cy)) * inv_fy;
     for (int u = box.u0; u <= box.u1; ++u) {
       const size_t i = static_cast<size_t>(v) * k.width + u;
+      // Early z: something already drawn is nearer than any point of this primitive.
+      if (out->depth_m[i] <= box.z_min_m) continue;
       const Eigen::Vector3f d_C((static_cast<float>(u) - static_cast<float>(k.cx)) * inv_fx, dy,
                                 1.0f);
       const Eigen::Vector3f d_P = R_PC * d_C;
@@ -154,9 +182,17 @@ CleanRender SceneRenderer::RenderClean(const std::vector<Primitive>& primitives,
   out.depth_m = DepthImage(w, h, std::numeric_limits<float>::quiet_NaN());
   out.labels = LabelImage(w, h);
   out.flags.assign(static_cast<size_t>(w) * h, 0);
+  // Nearest centres first, so that the early z test skips much of the walls behind things.
+  std::vector<std::pair<float, const Primitive*>> order;
+  order.reserve(primitives.size());
   for (const Primitive& p : primitives) {
-    if (p.surface != Surface::kTransparent) CastPrimitive(p, X_WC, intrinsics, &out);
+    if (p.surface == Surface::kTransparent) continue;
+    const Eigen::Vector3f p_C = X_WC.inverse() * p.X_WP.translation();
+    order.emplace_back(p_C.z(), &p);
   }
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [z, p] : order) CastPrimitive(*p, X_WC, intrinsics, &out);
   for (const Primitive& p : primitives) {
     if (p.surface == Surface::kTransparent) CastPrimitive(p, X_WC, intrinsics, &out);
   }
