@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "client/cli/dispatch.h"
+#include "client/cli/query_command.h"
 #include "sherlock/version.h"
 
 #ifdef SHERLOCK_HAS_PARSE_COMMAND
@@ -55,7 +56,36 @@ int main(int argc, char** argv) {
   parse->add_flag("--json", parse_json, "print the parsed structure as JSON");
 #endif
 
+  sherlock::cli::QueryCommandOptions query;
+  int timeout_ms = 5000;
+  int domain = -1;
+  CLI::App* query_cmd = app.add_subcommand(
+      "query",
+      "ask sherlockd a query and print the answers (exit 0: answered, 1: nothing "
+      "matched, 2: query refused, 3: no daemon or no answer in time)");
+  query_cmd->add_option("query", query.text, "e.g. \"(detect (an object (color green)))\"")
+      ->required();
+  query_cmd->add_flag("--json", query.json, "print JSON instead of a table");
+  query_cmd->add_option("--timeout-ms", timeout_ms, "how long to wait for the final answer")
+      ->capture_default_str();
+  query_cmd->add_option("--domain", domain, "DDS domain (default: $SHERLOCK_DDS_DOMAIN or 0)");
+  bool status_json = false;
+  CLI::App* status_cmd = app.add_subcommand("status", "print sherlockd's health");
+  status_cmd->add_flag("--json", status_json, "print JSON");
+  status_cmd->add_option("--domain", domain, "DDS domain (default: $SHERLOCK_DDS_DOMAIN or 0)");
+
   CLI11_PARSE(app, argc, argv);
+
+  std::optional<uint32_t> domain_id;
+  if (domain >= 0) domain_id = static_cast<uint32_t>(domain);
+  if (query_cmd->parsed()) {
+    query.timeout = std::chrono::milliseconds(timeout_ms);
+    query.domain = domain_id;
+    return sherlock::cli::RunQueryCommand(query, std::cout, std::cerr);
+  }
+  if (status_cmd->parsed()) {
+    return sherlock::cli::RunStatusCommand(domain_id, status_json, std::cout, std::cerr);
+  }
 
 #ifdef SHERLOCK_HAS_PARSE_COMMAND
   if (parse->parsed())

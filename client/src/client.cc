@@ -14,6 +14,7 @@
 #include "client/dds/topics.h"
 #include "client/dds/wire_text.h"
 #include "client/src/answer_conversion.h"
+#include "client/src/client_impl.h"
 #include "sherlock.h"  // generated from idl/sherlock.idl
 
 namespace sherlock::client {
@@ -34,14 +35,6 @@ std::string MakeClientId() {
   return id;
 }
 
-struct Pending {
-  std::function<void(const ObjectAnswer&)> on_object;
-  std::function<void(const QueryResult&)> on_done;
-  QueryResult result;
-  Clock::time_point deadline;
-  std::chrono::milliseconds timeout{0};
-};
-
 }  // namespace
 
 std::optional<std::string> ObjectAnswer::Value(const std::string& name) const {
@@ -53,23 +46,6 @@ std::optional<std::string> ObjectAnswer::Value(const std::string& name) const {
   }
   return std::nullopt;
 }
-
-struct Client::Impl {
-  std::string client_id;
-  dds::Entity participant;
-  dds::Entity query_topic, answer_topic;
-  dds::Endpoint query_writer, answer_reader;
-  dds::Entity waitset, guard, read_condition;
-  std::thread reader_thread;
-  std::atomic<bool> stopping{false};
-  std::atomic<uint64_t> next_query_id{1};
-  std::mutex mu;
-  std::map<uint64_t, Pending> pending;
-
-  void ReadLoop();
-  void Deliver(const sherlock_wire_Answer& answer);
-  void ExpireOverdue();
-};
 
 void Client::Impl::Deliver(const sherlock_wire_Answer& answer) {
   std::function<void(const ObjectAnswer&)> on_object;

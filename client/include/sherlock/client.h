@@ -59,6 +59,17 @@ struct QueryResult {
   bool ok() const { return status_code == 0; }
 };
 
+/// The daemon's health, from its Status topic.
+struct Health {
+  double loop_rate_hz = 0;
+  double target_rate_hz = 0;
+  std::uint64_t frames_skipped = 0;
+  std::uint64_t queue_depth = 0;
+  std::string source_state;
+  double latest_frame_age_s = -1;
+  std::vector<std::pair<std::string, double>> annotator_median_ms;
+};
+
 struct ClientOptions {
   /// DDS domain. Default: $SHERLOCK_DDS_DOMAIN, else 0.
   std::optional<std::uint32_t> domain_id;
@@ -99,6 +110,9 @@ class Client {
                            std::function<void(const ObjectAnswer&)> on_object,
                            std::function<void(const QueryResult&)> on_done,
                            std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+
+  /// The daemon's latest health report (it publishes one a second), waiting up to `timeout`.
+  Expected<Health> ReadHealth(std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
 
   const std::string& client_id() const;
 

@@ -1,0 +1,130 @@
+#include "client/cli/query_command.h"
+
+#include <cstdio>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace sherlock::cli {
+namespace {
+
+constexpr int kDeadlineExceeded = 6;  // sherlock::StatusCode
+constexpr int kUnavailable = 9;
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::string FormatTable(const client::QueryResult& r) {
+  std::ostringstream os;
+  os << std::left << std::setw(12) << "id" << std::setw(18) << "class" << std::setw(7) << "conf"
+     << std::setw(26) << "position (world, m)"
+     << "annotations\n";
+  for (const auto& o : r.objects) {
+    std::string pos = "-";
+    if (o.pose_world) {
+      pos = Fixed(o.pose_world->x, 2) + " " + Fixed(o.pose_world->y, 2) + " " +
+            Fixed(o.pose_world->z, 2);
+    }
+    std::string annotations;
+    for (const auto& a : o.annotations) {
+      annotations += (annotations.empty() ? "" : ", ") + a.name + "=" + a.value;
+    }
+    for (const auto& a : o.inspected)
+      annotations += (annotations.empty() ? "" : ", ") + a.name + "=" + a.value;
+    os << std::setw(12) << ("#" + o.id) << std::setw(18) << o.class_name << std::setw(7)
+       << Fixed(o.confidence, 2) << std::setw(26) << pos << annotations << "\n";
+  }
+  os << r.objects.size() << (r.objects.size() == 1 ? " object" : " objects");
+  if (!r.status_message.empty()) os << ": " << r.status_message;
+  os << "\n";
+  return os.str();
+}
+
+std::string FormatJson(const client::QueryResult& r) {
+  nlohmann::json j;
+  j["query_id"] = r.query_id;
+  j["status"] = {{"code", r.status_code}, {"message", r.status_message}};
+  j["objects"] = nlohmann::json::array();
+  for (const auto& o : r.objects) {
+    nlohmann::json jo{{"id", o.id}, {"class", o.class_name}, {"confidence", o.confidence}};
+    if (o.pose_world) {
+      const auto& p = *o.pose_world;
+      jo["pose_world"] = {p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw};
+    }
+    for (const auto& a : o.annotations) {
+      jo["annotations"][a.name] = {{"value", a.value}, {"confidence", a.confidence}};
+    }
+    for (const auto& a : o.inspected) {
+      jo["inspected"][a.name] = {{"value", a.value}, {"confidence", a.confidence}};
+    }
+    j["objects"].push_back(jo);
+  }
+  return j.dump(2) + "\n";
+}
+
+int RunQueryCommand(const QueryCommandOptions& options, std::ostream& out, std::ostream& err) {
+  client::ClientOptions co;
+  co.domain_id = options.domain;
+  co.discovery_timeout = std::min(options.timeout, std::chrono::milliseconds(3000));
+  auto c = client::Client::Connect(co);
+  if (!c.ok()) {
+    err << "sherlock query: " << c.error().message << "\n";
+    return kExitUnreachable;
+  }
+  const client::QueryResult r = c.value()->Query(options.text, options.timeout);
+  if (r.status_code == kDeadlineExceeded || r.status_code == kUnavailable) {
+    err << "sherlock query: " << r.status_message << "\n";
+    if (!options.json) return kExitUnreachable;
+  }
+  if (!r.ok() && !options.json) {
+    err << "sherlock query: " << r.status_message << "\n";
+    return kExitQueryError;
+  }
+  out << (options.json ? FormatJson(r) : FormatTable(r));
+  if (!r.ok()) {
+    return (r.status_code == kDeadlineExceeded || r.status_code == kUnavailable) ? kExitUnreachable
+                                                                                 : kExitQueryError;
+  }
+  return r.objects.empty() ? kExitNoMatch : kExitAnswered;
+}
+
+int RunStatusCommand(std::optional<uint32_t> domain, bool json, std::ostream& out,
+                     std::ostream& err) {
+  client::ClientOptions co;
+  co.domain_id = domain;
+  auto c = client::Client::Connect(co);
+  if (!c.ok()) {
+    err << "sherlock status: " << c.error().message << "\n";
+    return kExitUnreachable;
+  }
+  auto h = c.value()->ReadHealth();
+  if (!h.ok()) {
+    err << "sherlock status: " << h.error().message << "\n";
+    return kExitUnreachable;
+  }
+  const client::Health& s = h.value();
+  if (json) {
+    nlohmann::json j{
+        {"loop_rate_hz", s.loop_rate_hz},     {"target_rate_hz", s.target_rate_hz},
+        {"frames_skipped", s.frames_skipped}, {"queue_depth", s.queue_depth},
+        {"source_state", s.source_state},     {"latest_frame_age_s", s.latest_frame_age_s}};
+    for (const auto& [name, ms] : s.annotator_median_ms) j["annotator_median_ms"][name] = ms;
+    out << j.dump(2) << "\n";
+    return kExitAnswered;
+  }
+  out << "loop: " << Fixed(s.loop_rate_hz, 1) << " Hz of " << Fixed(s.target_rate_hz, 1) << " Hz, "
+      << s.frames_skipped << " periods skipped\n"
+      << "source: " << s.source_state << ", latest frame " << Fixed(s.latest_frame_age_s, 2)
+      << " s old\nqueries waiting: " << s.queue_depth << "\nannotators (median ms):\n";
+  for (const auto& [name, ms] : s.annotator_median_ms) {
+    out << "  " << std::left << std::setw(32) << name << Fixed(ms, 3) << "\n";
+  }
+  return kExitAnswered;
+}
+
+}  // namespace sherlock::cli
