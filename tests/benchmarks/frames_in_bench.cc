@@ -122,6 +122,17 @@ void BM_PclLoadPcdBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_PclLoadPcdBaseline)->Unit(benchmark::kMillisecond);
 
+// Where the time of LoadPcdFrame goes: PCL's reader alone, without the conversion to a Frame.
+void BM_PclReadBlobOnly(benchmark::State& state) {
+  Timed(state, "pcd PCDReader::read blob", [&] {
+    pcl::PCLPointCloud2 blob;
+    pcl::PCDReader reader;
+    if (reader.read(kPcd, blob) < 0) state.SkipWithError("cannot read the PCD");
+    benchmark::DoNotOptimize(blob.data.data());
+  });
+}
+BENCHMARK(BM_PclReadBlobOnly)->Unit(benchmark::kMillisecond);
+
 const std::string& RecordingPath() {
   static const std::string path = [] {
     const std::string p = (std::filesystem::temp_directory_path() /
@@ -189,6 +200,7 @@ int main(int argc, char** argv) {
   }
   ratio("LoadPcdFrame vs bare PCL load (< 1: our overhead)", "pcd LoadPcdFrame",
         "pcd pcl::io::loadPCDFile");
+  ratio("LoadPcdFrame vs PCL's blob reader alone", "pcd LoadPcdFrame", "pcd PCDReader::read blob");
   ratio("recording read vs raw bytes (< 1: decode cost)", "recording read 10 frames",
         "recording raw bytes");
   std::filesystem::remove(sherlock::RecordingPath());
