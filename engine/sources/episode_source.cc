@@ -13,12 +13,22 @@ double ImageMotionPx(const Eigen::Isometry3d& X_WC_a, const Eigen::Isometry3d& X
   return (angle + shift_m) * focal_px;
 }
 
-EpisodeSource::EpisodeSource(Scene scene, RenderOptions options, int64_t start_stamp_ns)
-    : scene_(std::move(scene)), options_(options), start_stamp_ns_(start_stamp_ns) {}
+EpisodeSource::EpisodeSource(Scene scene, RenderOptions options, int64_t start_stamp_ns, bool loop)
+    : initial_(scene),
+      scene_(std::move(scene)),
+      options_(options),
+      start_stamp_ns_(start_stamp_ns),
+      loop_(loop) {}
 
 Result<std::shared_ptr<const Frame>> EpisodeSource::Next() {
   const Episode& episode = scene_.episode;
-  const double t_s = static_cast<double>(index_) / episode.rate_hz;
+  double t_s = static_cast<double>(index_ - pass_start_) / episode.rate_hz;
+  if (t_s > episode.duration_s + 1e-9 && loop_ && index_ > pass_start_) {
+    scene_ = initial_;
+    next_event_ = 0;
+    pass_start_ = index_;
+    t_s = 0;
+  }
   if (t_s > episode.duration_s + 1e-9) {
     return OutOfRange("scene '" + scene_.name + "': the episode ended after " +
                       std::to_string(index_) + " frames");
@@ -45,7 +55,9 @@ Result<std::shared_ptr<const Frame>> EpisodeSource::Next() {
     }
     frame = SceneRenderer::RenderBlurred(scene_, poses, seed, options_);
   }
-  frame.stamp_ns = start_stamp_ns_ + static_cast<int64_t>(std::llround(t_s * 1e9));
+  frame.stamp_ns =
+      start_stamp_ns_ +
+      static_cast<int64_t>(std::llround(static_cast<double>(index_) / episode.rate_hz * 1e9));
   ++index_;
   return std::make_shared<const Frame>(std::move(frame));
 }

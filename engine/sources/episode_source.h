@@ -17,12 +17,15 @@ namespace sherlock {
 /// Thread-safety: not thread-safe; one consumer calls Next().
 class EpisodeSource final : public FrameSource {
  public:
-  /// `start_stamp_ns` is the stamp of the first frame; later ones follow at 1 / rate_hz.
+  /// `start_stamp_ns` is the stamp of the first frame; later ones follow at 1 / rate_hz. With
+  /// `loop`, the episode starts over (the scene as described, events again) after its duration,
+  /// with stamps that keep going forward: the daemon's endless default input.
   /// REQUIRES: scene.episode.trajectory is not empty (ParseSceneYaml always sets one).
-  explicit EpisodeSource(Scene scene, RenderOptions options = {}, int64_t start_stamp_ns = 0);
+  explicit EpisodeSource(Scene scene, RenderOptions options = {}, int64_t start_stamp_ns = 0,
+                         bool loop = false);
 
-  /// The next frame; OutOfRange after the episode's duration; NotFound when an event names a
-  /// missing object.
+  /// The next frame; OutOfRange after the episode's duration (never with `loop`); NotFound when
+  /// an event names a missing object.
   Result<std::shared_ptr<const Frame>> Next() override;
   std::string Describe() const override;
 
@@ -32,10 +35,13 @@ class EpisodeSource final : public FrameSource {
   const Scene& scene() const { return scene_; }
 
  private:
+  Scene initial_;  // as described, for starting over
   Scene scene_;
   RenderOptions options_;
   int64_t start_stamp_ns_;
-  int64_t index_ = 0;
+  bool loop_;
+  int64_t index_ = 0;       // frames returned, over all passes
+  int64_t pass_start_ = 0;  // index_ of this pass's first frame
   size_t next_event_ = 0;
 };
 

@@ -36,7 +36,8 @@ Result<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input, b
   namespace fs = std::filesystem;
   if (input.rfind(kScenePrefix, 0) == 0) {
     SHERLOCK_ASSIGN_OR_RETURN(Scene scene, LoadSceneInput(input.substr(sizeof(kScenePrefix) - 1)));
-    return std::unique_ptr<FrameSource>(std::make_unique<EpisodeSource>(std::move(scene)));
+    return std::unique_ptr<FrameSource>(
+        std::make_unique<EpisodeSource>(std::move(scene), RenderOptions{}, 0, loop));
   }
   if (fs::is_directory(input)) {
     if (IsTumFolder(input)) {

@@ -15,8 +15,8 @@ namespace sherlock {
 ///   <file>.rec           a recording, replayed at its recorded rate (`loop` repeats it)
 ///   <folder>             the TUM RGB-D layout (rgb.txt, depth.txt), or a RoboSherlock folder
 ///                        (rgb_<stamp>.png, depth_<stamp>.png) as one frame
-/// With `loop`, single frames repeat and recordings start over. Errors name the input and what
-/// is wrong; an input of none of these layouts is InvalidArgument ("unknown layout").
+/// With `loop`, single frames repeat, and episodes and recordings start over. Errors name the input
+/// and what is wrong; an input of none of these layouts is InvalidArgument ("unknown layout").
 Result<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input, bool loop = false);
 
 /// Loads one frame from any input OpenFrameSource takes: the first frame of a sequence or

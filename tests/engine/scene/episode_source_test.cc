@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/scene/builtin_scenes.h"
+#include "engine/scene/scene_yaml.h"
 
 namespace sherlock {
 namespace {
@@ -55,6 +56,39 @@ TEST(EpisodeSource, SameSceneGivesSameFrames) {
     auto fa = a.Next(), fb = b.Next();
     ASSERT_TRUE(fa.ok() && fb.ok());
     EXPECT_TRUE((*fa)->rgb == (*fb)->rgb);
+  }
+}
+
+}  // namespace
+}  // namespace sherlock
+
+namespace sherlock {
+namespace {
+
+TEST(EpisodeSource, LoopsFromTheDescribedSceneWithStampsGoingOn) {
+  auto scene = ParseSceneYaml(R"(
+name: tiny
+supports:
+  - {id: t, kind: table, center: [0, 0.3], size: [1, 0.6]}
+objects:
+  - {id: cup, class: Cup, kind: cup, color: red, diameter: 0.08, height: 0.1, at: [0, 0.3]}
+episode:
+  rate_hz: 10
+  duration_s: 0.2
+  trajectory: [{t: 0, position: [0, -0.6, 1.4], look_at: [0, 0.3, 0.75]}]
+  events: [{t: 0.1, action: remove, object: cup}]
+)",
+                              "tiny.yaml");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EpisodeSource once(*scene);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(once.Next().ok());
+  EXPECT_EQ(once.Next().status().code(), StatusCode::kOutOfRange);
+  EpisodeSource looping(*scene, {}, 0, /*loop=*/true);
+  for (int i = 0; i < 7; ++i) {
+    auto frame = looping.Next();
+    ASSERT_TRUE(frame.ok()) << frame.status();
+    EXPECT_EQ((*frame)->stamp_ns, i * 100'000'000LL);
+    EXPECT_EQ(Listed(**frame, "Cup"), i % 3 == 0) << "frame " << i;
   }
 }
 
