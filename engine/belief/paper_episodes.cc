@@ -1,0 +1,129 @@
+#include "engine/belief/paper_episodes.h"
+
+#include <cstdio>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "engine/belief/belief_state.h"
+#include "engine/cas/cas.h"
+#include "engine/pipeline/executor.h"
+#include "engine/scene/scene_yaml.h"
+#include "engine/sources/episode_source.h"
+
+namespace sherlock {
+namespace {
+
+// The counter: 1.6 x 0.7 m, top at 0.85 m, centred at (0, 0.3).
+constexpr double kCounterHalfX = 0.8, kCounterY0 = -0.05, kCounterY1 = 0.65, kCounterTop = 0.85;
+constexpr const char* kColors[] = {"red",    "green", "blue",    "yellow",
+                                   "orange", "cyan",  "magenta", "brown"};
+
+}  // namespace
+
+const std::vector<PaperEpisodeSpec>& PaperEpisodes() {
+  static const std::vector<PaperEpisodeSpec> episodes = {
+      {9, 3, 15, 9}, {15, 4, 26, 20}, {20, 6, 49, 28}, {25, 10, 54, 31}};
+  return episodes;
+}
+
+std::vector<MapRegion> PaperEpisodeRegions() {
+  return {{"counter_top",
+           {-kCounterHalfX, kCounterY0, kCounterTop - 0.02},
+           {kCounterHalfX, kCounterY1, kCounterTop + 0.45}}};
+}
+
+Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed, double rate_hz) {
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Places on a grid over the counter with room to spare, so objects never touch; the free
+  // places are where picked objects go.
+  std::vector<std::pair<double, double>> places;
+  const int columns = 9, rows = 4;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      places.emplace_back(-0.68 + c * 0.17, 0.05 + r * 0.16);
+    }
+  }
+  std::shuffle(places.begin(), places.end(), rng);
+  const int needed = spec.objects + spec.tasks;
+  if (needed > static_cast<int>(places.size())) {
+    return InvalidArgument("paper episode: " + std::to_string(needed) + " places needed, " +
+                           std::to_string(places.size()) + " on the counter");
+  }
+  const double duration_s = 6.0 + 2.0 * spec.tasks;
+  std::ostringstream y;
+  y << "name: paper-episode-" << spec.objects << "\nseed: " << seed << "\n"
+    << "camera: {position: [0.0, -0.75, 1.6], look_at: [0.0, 0.3, 0.85]}\n"
+    << "supports:\n  - {id: counter, kind: table, color: white, center: [0.0, 0.3],"
+    << " size: [1.6, 0.7], height: 0.85}\nobjects:\n";
+  for (int i = 0; i < spec.objects; ++i) {
+    const char* color = kColors[(i + seed) % std::size(kColors)];
+    const double w = 0.06 + 0.04 * unit(rng), d = 0.06 + 0.03 * unit(rng);
+    const double h = 0.08 + 0.12 * unit(rng);
+    if (i % 3 == 2) {
+      y << "  - {id: o" << i << ", class: Can, kind: cylinder, color: " << color
+        << ", diameter: " << d << ", height: " << h << ", at: [" << places[i].first << ", "
+        << places[i].second << "]}\n";
+    } else {
+      y << "  - {id: o" << i << ", class: Box, kind: box, color: " << color << ", size: [" << w
+        << ", " << d << ", " << h << "], at: [" << places[i].first << ", " << places[i].second
+        << "], yaw_deg: " << static_cast<int>(unit(rng) * 40 - 20) << "}\n";
+    }
+  }
+  y << "episode:\n  rate_hz: " << rate_hz << "\n  duration_s: " << duration_s
+    << "\n  exposure_s: 0.04\n  trajectory:\n";
+  // The head pans between the counter's ends; every pan ends with a fast move (0.2 s).
+  const double pan = 0.45;
+  double t = 0.0;
+  int side = 1;
+  y << "    - {t: 0.0, position: [0.0, -0.75, 1.6], look_at: [0.0, 0.3, 0.85]}\n";
+  while (t + 2.0 <= duration_s) {
+    y << "    - {t: " << t + 1.8 << ", position: [0.0, -0.75, 1.6], look_at: [" << side * pan * 0.3
+      << ", 0.3, 0.85]}\n";
+    y << "    - {t: " << t + 2.0 << ", position: [0.0, -0.75, 1.6], look_at: [" << side * pan
+      << ", 0.3, 0.85]}\n";
+    t += 2.0;
+    side = -side;
+  }
+  y << "  events:\n";
+  for (int k = 0; k < spec.tasks; ++k) {
+    const int object = k % spec.objects;
+    const double at_s = 1.0 + 2.0 * k + 1.0;
+    y << "    - {t: " << at_s << ", action: pick, object: o" << object << ", lift_m: 0.3}\n";
+    y << "    - {t: " << at_s + 0.6 << ", action: move, object: o" << object << ", at: ["
+      << places[spec.objects + k].first << ", " << places[spec.objects + k].second << "]}\n";
+  }
+  return ParseSceneYaml(y.str(), "paper-episode-" + std::to_string(spec.objects));
+}
+
+Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
+                                  const BeliefStateOptions& options) {
+  auto opened = BeliefState::Open(options);
+  if (!opened.ok()) return opened.status();
+  BeliefState& belief = **opened;
+  EpisodeSource source(scene);
+  Executor executor;
+  EpisodeOutcome outcome;
+  for (;;) {
+    auto frame = source.Next();
+    if (!frame.ok()) {
+      if (frame.status().code() == StatusCode::kOutOfRange) break;
+      return frame.status();
+    }
+    // The pipeline and the consumers see the frame without its ground truth.
+    auto blind = std::make_shared<Frame>(**frame);
+    blind->ground_truth = nullptr;
+    Cas cas(std::move(blind));
+    FrameReport report = executor.Run(pipeline, cas);
+    if (!report.ok()) return report.FirstError().WithContext(scene.name);
+    ++outcome.frames;
+    if (belief.Update(cas).verdict == FrameVerdict::kUse) ++outcome.frames_used;
+  }
+  const auto snapshot = belief.Snapshot();
+  outcome.believed_objects = snapshot->CountConfirmed();
+  outcome.true_objects = static_cast<int>(source.scene().objects.size());
+  return outcome;
+}
+
+}  // namespace sherlock
