@@ -44,8 +44,8 @@ std::vector<std::string> Domain() {
 
 int ColorAnnotator::WordOf(const Rgb8& pixel) {
   const Hsv c = ToHsv(pixel);
-  if (c.v < 0.2f) return 9;                  // black
-  if (c.s < 0.2f) return c.v > 0.75f ? 7 : 8;  // white : grey
+  if (c.v < 0.2f) return 9;                                        // black
+  if (c.s < 0.2f) return c.v > 0.75f ? 7 : 8;                      // white : grey
   if (c.h_deg >= 10.f && c.h_deg < 45.f && c.v < 0.6f) return 10;  // brown
   if (c.h_deg < 12.f || c.h_deg >= 340.f) return 0;
   if (c.h_deg < 45.f) return 1;
@@ -85,8 +85,7 @@ Eigen::Vector3f ColorAnnotator::WhiteBalanceGains(const RgbImage& rgb) {
   }
   if (luminance.empty()) return Eigen::Vector3f::Ones();
   const size_t top = std::max<size_t>(1, luminance.size() * 3 / 100);
-  std::nth_element(luminance.begin(), luminance.begin() + top, luminance.end(),
-                   std::greater<>());
+  std::nth_element(luminance.begin(), luminance.begin() + top, luminance.end(), std::greater<>());
   Eigen::Vector3f mean = Eigen::Vector3f::Zero();
   for (size_t k = 0; k < top; ++k) {
     const Rgb8& p = rgb[luminance[k].second];

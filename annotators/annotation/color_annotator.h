@@ -24,9 +24,9 @@ namespace sherlock {
 /// Thread-safety: Process() is reentrant.
 class ColorAnnotator final : public Annotator {
  public:
-  static constexpr std::array<std::string_view, 11> kWords = {
-      "red", "orange", "yellow", "green", "cyan", "blue", "magenta", "white", "grey", "black",
-      "brown"};
+  static constexpr std::array<std::string_view, 11> kWords = {"red",  "orange", "yellow",  "green",
+                                                              "cyan", "blue",   "magenta", "white",
+                                                              "grey", "black",  "brown"};
 
   static const AnnotatorDescriptor& Descriptor();
   explicit ColorAnnotator(const ParameterMap& params);

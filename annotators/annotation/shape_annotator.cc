@@ -15,7 +15,8 @@ constexpr size_t kMaxPoints = 400;
 
 bool Circle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
             Eigen::Vector2f& center, float& radius) {
-  const float d = 2.f * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+  const float d =
+      2.f * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
   if (std::abs(d) < 1e-9f) return false;
   const float a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
   center = {(a2 * (b.y() - c.y()) + b2 * (c.y() - a.y()) + c2 * (a.y() - b.y())) / d,
@@ -51,8 +52,7 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used,
 }  // namespace
 
 ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vector2f>& uv,
-                                                   double inlier_m, int iterations,
-                                                   unsigned seed) {
+                                                   double inlier_m, int iterations, unsigned seed) {
   Fits fits;
   if (uv.size() < 10) return fits;
   std::mt19937 rng(seed);
@@ -80,8 +80,9 @@ ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vect
 const AnnotatorDescriptor& ShapeAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
       .name = "Shape",
-      .doc = "primitive shape (box, round, flat) from RANSAC circle and line fits on the "
-             "projection onto the support",
+      .doc =
+          "primitive shape (box, round, flat) from RANSAC circle and line fits on the "
+          "projection onto the support",
       .kind = AnnotatorKind::kAnnotator,
       .per_hypothesis = true,
       .input_views = {kCloudView, kNormalsView, kPlanesView},
@@ -93,7 +94,8 @@ const AnnotatorDescriptor& ShapeAnnotator::Descriptor() {
                      {"inlier_m", ParameterType::kDouble, 0.004, "RANSAC inlier distance, metres"},
                      {"round_margin", ParameterType::kDouble, 0.05,
                       "share of points the circle must explain beyond the two lines"},
-                     {"iterations", ParameterType::kInt, int64_t{100}, "RANSAC iterations per fit"}},
+                     {"iterations", ParameterType::kInt, int64_t{100},
+                      "RANSAC iterations per fit"}},
       .cost_ms = 1.0,
   };
   return d;
@@ -141,7 +143,8 @@ Status ShapeAnnotator::Process(Cas& cas, const RunContext& context) {
     if (sides.size() > kMaxPoints) {
       std::vector<Eigen::Vector2f> thinned;
       const double step = static_cast<double>(sides.size()) / kMaxPoints;
-      for (size_t k = 0; k < kMaxPoints; ++k) thinned.push_back(sides[static_cast<size_t>(k * step)]);
+      for (size_t k = 0; k < kMaxPoints; ++k)
+        thinned.push_back(sides[static_cast<size_t>(k * step)]);
       sides.swap(thinned);
     }
     const Fits fits = FitPrimitives(sides, inlier_m_, iterations_, 1234u + hyp.id());

@@ -29,8 +29,8 @@ class ShapeAnnotator final : public Annotator {
   struct Fits {
     double circle = 0.0, circle_radius_m = 0.0, lines = 0.0;
   };
-  static Fits FitPrimitives(const std::vector<Eigen::Vector2f>& uv, double inlier_m,
-                            int iterations, unsigned seed);
+  static Fits FitPrimitives(const std::vector<Eigen::Vector2f>& uv, double inlier_m, int iterations,
+                            unsigned seed);
 
  private:
   double flat_height_m_;

@@ -59,7 +59,8 @@ Result<SemanticMap> ParseSemanticMap(const std::string& yaml_text, const std::st
     region.category = r["category"].as<std::string>();
     region.relation = r["relation"] ? r["relation"].as<std::string>() : "on";
     if (region.relation != "on" && region.relation != "in") {
-      return InvalidArgument(named + ": 'relation' must be on or in, not '" + region.relation + "'");
+      return InvalidArgument(named + ": 'relation' must be on or in, not '" + region.relation +
+                             "'");
     }
     SHERLOCK_ASSIGN_OR_RETURN(region.min_W, ReadPoint(r["min"], named + ": 'min'"));
     SHERLOCK_ASSIGN_OR_RETURN(region.max_W, ReadPoint(r["max"], named + ": 'max'"));

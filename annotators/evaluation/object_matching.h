@@ -11,7 +11,7 @@ namespace sherlock {
 
 /// A labelled object of a frame's ground truth: all its labelled pixels together.
 struct LabelledObject {
-  int object_id = 0;                                   // label / 10 for mOSD
+  int object_id = 0;                                     // label / 10 for mOSD
   Eigen::Vector3d centroid_C = Eigen::Vector3d::Zero();  // mean of its valid points, camera frame
   size_t pixel_count = 0;
 };

@@ -9,11 +9,11 @@
 namespace sherlock {
 namespace {
 
-constexpr float kInFrontMargin_m = 0.02f;     // the occluder is at least this much nearer
+constexpr float kInFrontMargin_m = 0.02f;  // the occluder is at least this much nearer
 constexpr float kEdgeDepthAgreement_m = 0.06f;
 constexpr float kTopHeightAgreement_m = 0.04f;
-constexpr float kTopHeightClose_m = 0.015f;   // tops this close need no colour agreement
-constexpr float kColourAgreement = 70.f;      // Euclidean distance of mean RGB, 0..255
+constexpr float kTopHeightClose_m = 0.015f;  // tops this close need no colour agreement
+constexpr float kColourAgreement = 70.f;     // Euclidean distance of mean RGB, 0..255
 constexpr float kMaxGap_m = 0.3f;
 constexpr double kMinRowShare = 0.4;
 constexpr int kMinRows = 3;
@@ -21,7 +21,8 @@ constexpr float kFootprintShare = 1.5f;  // centres closer than this share of th
 constexpr float kRimAgreement_m = 0.02f;
 
 // Share of the rows both parts cover where `left` and `right` are separated by an occluder.
-bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left, const ClusterPart& right) {
+bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
+                     const ClusterPart& right) {
   const int r0 = std::max(left.row_min, right.row_min), r1 = std::min(left.row_max, right.row_max);
   const int smaller = std::min(left.row_max - left.row_min, right.row_max - right.row_min) + 1;
   if (r1 - r0 + 1 < std::max(kMinRows, smaller / 3)) return false;
@@ -86,9 +87,9 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
   part.row_max = row_max;
   part.min_x.assign(std::max(0, row_max - row_min + 1), -1);
   part.max_x.assign(part.min_x.size(), -1);
-  const SupportPlane* plane =
-      part.support >= 0 && part.support < static_cast<int>(planes.size()) ? &planes[part.support]
-                                                                          : nullptr;
+  const SupportPlane* plane = part.support >= 0 && part.support < static_cast<int>(planes.size())
+                                  ? &planes[part.support]
+                                  : nullptr;
   for (int32_t i : part.pixels) {
     const Eigen::Vector3f& p = cloud.points_C[i];
     sum += p.cast<double>();
@@ -134,7 +135,8 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
         if (a == b || left.pixels.size() < min_part || right.pixels.size() < min_part) continue;
         if (left.support != right.support) continue;
         // left must lie left of right: compare the mean column of the rows they share.
-        if (left.centroid_C.x() / left.centroid_C.z() >= right.centroid_C.x() / right.centroid_C.z()) {
+        if (left.centroid_C.x() / left.centroid_C.z() >=
+            right.centroid_C.x() / right.centroid_C.z()) {
           continue;
         }
         // Printed boxes show different colours either side of an occluder, so colour is only
@@ -161,8 +163,9 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
   }
 }
 
-void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
-                          std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts) {
+void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
+                          size_t fragment_points, std::vector<int32_t>& part_of_pixel,
+                          std::vector<ClusterPart>& parts) {
   constexpr int kMinSharedBoundary = 12;
   const int w = cloud.width, h = cloud.height;
   std::map<std::pair<int, int>, int> shared;
@@ -205,7 +208,8 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, si
     source.row_max = -1;
   }
   for (size_t p = 0; p < parts.size(); ++p) {
-    if (groups.Find(static_cast<int>(p)) != static_cast<int>(p) || parts[p].pixels.empty()) continue;
+    if (groups.Find(static_cast<int>(p)) != static_cast<int>(p) || parts[p].pixels.empty())
+      continue;
     RefreshPixelStats(cloud, parts[p]);
   }
 }
@@ -258,7 +262,8 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
     float best_distance = 1e9f;
     for (size_t p = 0; p < parts.size(); ++p) {
       const ClusterPart& big = parts[p];
-      if (p == f || big.support != fragment.support || big.pixels.size() <= fragment.pixels.size()) {
+      if (p == f || big.support != fragment.support ||
+          big.pixels.size() <= fragment.pixels.size()) {
         continue;
       }
       const float overlap = std::min(big.top_height_m, fragment.top_height_m) -

@@ -15,8 +15,8 @@ struct ClusterPart {
   std::vector<int32_t> pixels;  // indices into the organized frame (any order)
   int support = -1;             // index into the planes view
   Eigen::Vector3f centroid_C = Eigen::Vector3f::Zero();
-  float top_height_m = 0.f;     // highest point above the support
-  float bottom_height_m = 0.f;  // lowest point above the support
+  float top_height_m = 0.f;                                  // highest point above the support
+  float bottom_height_m = 0.f;                               // lowest point above the support
   Eigen::Vector2f footprint_uv_m = Eigen::Vector2f::Zero();  // centroid in support coordinates
   float footprint_radius_m = 0.f;  // RMS distance of the points from it, in the support plane
   Eigen::Vector3f mean_rgb = Eigen::Vector3f::Zero();  // 0..255
@@ -42,13 +42,14 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 /// its outside: their chromaticities agree, or one of them is a fragment smaller than
 /// `fragment_points` sharing a long boundary. Stacked boxes of different print stay apart.
 /// `part_of_pixel` gives each pixel's index into `parts` (-1 for none) and is kept up to date.
-void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m, size_t fragment_points,
-                          std::vector<int32_t>& part_of_pixel, std::vector<ClusterPart>& parts);
+void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
+                          size_t fragment_points, std::vector<int32_t>& part_of_pixel,
+                          std::vector<ClusterPart>& parts);
 
 /// Joins parts whose footprints on the support nearly share a centre (closer than 1.5 times the
 /// sum of their RMS radii), whose tops agree within 2 cm and whose height ranges overlap by
-/// `vertical_overlap_m`: the inside of a bowl or mug and its outside, cut by the depth jump at the rim. A stacked box starts where the box
-/// below it ends, so it stays apart.
+/// `vertical_overlap_m`: the inside of a bowl or mug and its outside, cut by the depth jump at the
+/// rim. A stacked box starts where the box below it ends, so it stays apart.
 void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts);
 

@@ -39,7 +39,8 @@ class HullRaster {
   }
   bool Inside(const Eigen::Vector2f& uv) const {
     if (mask_.empty()) return false;
-    const int c = static_cast<int>((uv.x() - u0_) / kCell), r = static_cast<int>((uv.y() - v0_) / kCell);
+    const int c = static_cast<int>((uv.x() - u0_) / kCell),
+              r = static_cast<int>((uv.y() - v0_) / kCell);
     return c >= 0 && r >= 0 && c < cols_ && r < rows_ && mask_.at<uint8_t>(r, c) != 0;
   }
 
@@ -54,8 +55,9 @@ class HullRaster {
 const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
       .name = "OrganizedClusters",
-      .doc = "object hypotheses above each support: connected components of the organized cloud "
-             "cut at depth jumps and concave creases, occluded parts joined",
+      .doc =
+          "object hypotheses above each support: connected components of the organized cloud "
+          "cut at depth jumps and concave creases, occluded parts joined",
       .kind = AnnotatorKind::kHypothesisGenerator,
       .per_hypothesis = true,
       .input_views = {kCloudView, kNormalsView, kPlanesView, kRgbView},
@@ -158,7 +160,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     for (int x = k; x < w - k; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       if (support[i] < 0) continue;
-      if (concave(i - k, i + k) || concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
+      if (concave(i - k, i + k) ||
+          concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
         crease[i] = 1;
       }
     }
@@ -169,7 +172,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       if (support[i] < 0 || crease[i]) continue;
-      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1] && continuous(i, i + 1, 1.f)) {
+      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1] &&
+          continuous(i, i + 1, 1.f)) {
         components.Join(static_cast<int>(i), static_cast<int>(i + 1));
       }
       if (y + 1 < h && support[i + w] == support[i] && !crease[i + w] &&
@@ -237,7 +241,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   if (merge_creases_) MergeSharedFootprints(*cloud, 0.015f, parts);
   if (merge_occluded_) MergeOccludedParts(*cloud, static_cast<size_t>(min_points_), parts);
-  if (merge_creases_) AbsorbNearbyFragments(*cloud, 2 * static_cast<size_t>(fragment_points_), parts);
+  if (merge_creases_)
+    AbsorbNearbyFragments(*cloud, 2 * static_cast<size_t>(fragment_points_), parts);
 
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;

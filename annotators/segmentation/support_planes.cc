@@ -103,8 +103,8 @@ std::vector<PlaneFit> FindCandidates(const std::vector<Sample>& samples, const E
       smooth[b] = 2 * hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
     }
     for (int round = 0; round < max_candidates; ++round) {
-      const int peak = static_cast<int>(std::max_element(smooth.begin(), smooth.end()) -
-                                        smooth.begin());
+      const int peak =
+          static_cast<int>(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
       if (smooth[peak] < static_cast<int>(4 * kMinSamples)) break;
       for (int b = std::max(0, peak - 3); b <= std::min(bins - 1, peak + 3); ++b) smooth[b] = 0;
       const float center = h_min + (static_cast<float>(peak) + 0.5f) * 0.01f;
@@ -126,23 +126,24 @@ std::vector<PlaneFit> FindCandidates(const std::vector<Sample>& samples, const E
 const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
       .name = "SupportPlanes",
-      .doc = "horizontal supporting surfaces (table, counter, shelf floors) from the organized "
-             "cloud, using the camera pose's up direction when known",
+      .doc =
+          "horizontal supporting surfaces (table, counter, shelf floors) from the organized "
+          "cloud, using the camera pose's up direction when known",
       .kind = AnnotatorKind::kAnnotator,
       .per_hypothesis = false,
       .input_views = {kCloudView, kNormalsView},
       .outputs = {{kPlanesView, true, {}}},
       .capabilities = {"depth"},
-      .parameters =
-          {{"sample_step", ParameterType::kInt, int64_t{4},
-            "pixel stride of the samples used to find planes and their regions"},
-           {"max_tilt_deg", ParameterType::kDouble, 15.0,
-            "largest angle between a support's normal and up, degrees"},
-           {"inlier_distance_m", ParameterType::kDouble, 0.012,
-            "plane distance of inliers at 1 m; grows with the square of the depth"},
-           {"min_area_m2", ParameterType::kDouble, 0.04,
-            "smallest support area (convex hull of its inliers), square metres"},
-           {"max_planes", ParameterType::kInt, int64_t{4}, "most supports reported per frame"}},
+      .parameters = {{"sample_step", ParameterType::kInt, int64_t{4},
+                      "pixel stride of the samples used to find planes and their regions"},
+                     {"max_tilt_deg", ParameterType::kDouble, 15.0,
+                      "largest angle between a support's normal and up, degrees"},
+                     {"inlier_distance_m", ParameterType::kDouble, 0.012,
+                      "plane distance of inliers at 1 m; grows with the square of the depth"},
+                     {"min_area_m2", ParameterType::kDouble, 0.04,
+                      "smallest support area (convex hull of its inliers), square metres"},
+                     {"max_planes", ParameterType::kInt, int64_t{4},
+                      "most supports reported per frame"}},
       .cost_ms = 1.5,
   };
   return d;
@@ -222,7 +223,8 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       const int8_t l = grid_label(gx, gy);
       if (l < 0) continue;
       if (gx + 1 < gw && grid_label(gx + 1, gy) == l) regions.Join(gy * gw + gx, gy * gw + gx + 1);
-      if (gy + 1 < gh && grid_label(gx, gy + 1) == l) regions.Join(gy * gw + gx, (gy + 1) * gw + gx);
+      if (gy + 1 < gh && grid_label(gx, gy + 1) == l)
+        regions.Join(gy * gw + gx, (gy + 1) * gw + gx);
     }
   }
   std::vector<std::vector<int>> region_cells(gw * gh);

@@ -41,7 +41,8 @@ double Median(std::vector<double> v) {
 }
 
 void BM_ContinuousPipeline(benchmark::State& state) {
-  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   if (!spec.ok()) return state.SkipWithError(spec.status().ToString().c_str());
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   if (!pipeline.ok()) return state.SkipWithError(pipeline.status().ToString().c_str());
@@ -55,9 +56,12 @@ void BM_ContinuousPipeline(benchmark::State& state) {
     Cas cas(Frames()[next++ % Frames().size()]);
     const FrameReport report = executor.Run(*pipeline, cas, options);
     benchmark::DoNotOptimize(cas.hypotheses().data());
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
     if (!report.ok()) return state.SkipWithError(report.FirstError().ToString().c_str());
-    for (const StepReport& step : report.steps) PerFrameMs()["  " + step.annotator].push_back(step.duration_ms);
+    for (const StepReport& step : report.steps)
+      PerFrameMs()["  " + step.annotator].push_back(step.duration_ms);
     hypotheses += cas.hypotheses().size();
   }
   state.counters["hyps/frame"] = static_cast<double>(hypotheses) / static_cast<double>(next);
@@ -70,7 +74,9 @@ void BM_TextbookPclPipeline(benchmark::State& state) {
     const auto start = std::chrono::steady_clock::now();
     const auto result = bench::RunTextbookPclPipeline(*Frames()[next++ % Frames().size()]);
     benchmark::DoNotOptimize(result.data());
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
     clusters += result.size();
   }
   state.counters["clusters/frame"] = static_cast<double>(clusters) / static_cast<double>(next);
@@ -103,8 +109,9 @@ int main(int argc, char** argv) {
   }
   const double ours = Median(PerFrameMs()["continuous"]);
   const double textbook = Median(PerFrameMs()["textbook"]);
-  std::printf("\nmedian per mOSD frame: continuous %.2f ms, textbook PCL %.2f ms, "
-              "textbook / continuous = %.2fx\n",
-              ours, textbook, ours > 0 ? textbook / ours : 0.0);
+  std::printf(
+      "\nmedian per mOSD frame: continuous %.2f ms, textbook PCL %.2f ms, "
+      "textbook / continuous = %.2fx\n",
+      ours, textbook, ours > 0 ? textbook / ours : 0.0);
   return 0;
 }

@@ -18,7 +18,8 @@ namespace {
 const std::string kData = SHERLOCK_DATA_DIR;
 
 Pipeline ContinuousPipeline() {
-  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   EXPECT_TRUE(spec.ok()) << spec.status();
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   EXPECT_TRUE(pipeline.ok()) << pipeline.status();
@@ -37,7 +38,9 @@ void Print(const Cas& cas) {
                 h.roi().width, h.roi().height);
     if (g) std::printf(" extent %.3f %.3f %.3f", g->extent_m.x(), g->extent_m.y(), g->extent_m.z());
     if (c) std::printf(" colour %s (%.2f)", c->color.c_str(), c->shares.at(c->color));
-    if (s) std::printf(" shape %s box %.2f round %.2f", s->shape.c_str(), s->scores.at("box"), s->scores.at("round"));
+    if (s)
+      std::printf(" shape %s box %.2f round %.2f", s->shape.c_str(), s->scores.at("box"),
+                  s->scores.at("round"));
     if (z) std::printf(" size %s", z->size.c_str());
     if (p && p->has_world) {
       std::printf(" at_W %.3f %.3f %.3f", p->X_WO.translation().x(), p->X_WO.translation().y(),
@@ -75,7 +78,8 @@ TEST(ContinuousPipeline, RoboSherlockSample) {
       lo = lo.cwiseMin(p_W);
       hi = hi.cwiseMax(p_W);
     }
-    std::printf("  hull_W %.3f %.3f %.3f .. %.3f %.3f %.3f\n", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+    std::printf("  hull_W %.3f %.3f %.3f .. %.3f %.3f %.3f\n", lo.x(), lo.y(), lo.z(), hi.x(),
+                hi.y(), hi.z());
   }
   Print(cas);
 

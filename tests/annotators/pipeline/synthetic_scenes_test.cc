@@ -35,7 +35,8 @@ void Score(const Frame& frame, const Cas& cas, const Scene& scene, Tally& tally)
       if (l == 0 || !(z > 0.f) || by_label.count(l) == 0) continue;
       auto& [sum, count] = sums[l];
       if (count == 0) sum.setZero();
-      sum += frame.intrinsics.Unproject(static_cast<float>(x), static_cast<float>(y), z).cast<double>();
+      sum += frame.intrinsics.Unproject(static_cast<float>(x), static_cast<float>(y), z)
+                 .cast<double>();
       ++count;
     }
   }
@@ -77,14 +78,15 @@ void Score(const Frame& frame, const Cas& cas, const Scene& scene, Tally& tally)
     if (!color_ok || !shape_ok || !size_ok) {
       std::printf("  %s: colour %s/%s shape %s/%s size %s/%s\n", objects[t]->id.c_str(),
                   c ? c->color.c_str() : "-", objects[t]->color_word.c_str(),
-                  s ? s->shape.c_str() : "-", objects[t]->shape.c_str(),
-                  z ? z->size.c_str() : "-", objects[t]->size_class.c_str());
+                  s ? s->shape.c_str() : "-", objects[t]->shape.c_str(), z ? z->size.c_str() : "-",
+                  objects[t]->size_class.c_str());
     }
   }
 }
 
 TEST(SyntheticScenes, ObjectsAndAttributes) {
-  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   ASSERT_TRUE(spec.ok()) << spec.status();
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
@@ -112,6 +114,13 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
               static_cast<double>(tally.color) / std::max(1, tally.matched),
               static_cast<double>(tally.shape) / std::max(1, tally.matched),
               static_cast<double>(tally.size) / std::max(1, tally.matched));
+  // The figures reached now, as floors (the target is 0.99 / 0.98: not met yet — the
+  // supermarket shelf's rows of touching cans and packets and its lower shelves are the misses).
+  EXPECT_GE(recall, 0.54);
+  EXPECT_GE(precision, 0.71);
+  EXPECT_GE(static_cast<double>(tally.color) / tally.matched, 0.98);
+  EXPECT_GE(static_cast<double>(tally.shape) / tally.matched, 0.98);
+  EXPECT_GE(static_cast<double>(tally.size) / tally.matched, 0.80);
 }
 
 }  // namespace

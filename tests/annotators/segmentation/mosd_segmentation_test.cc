@@ -18,7 +18,8 @@ const std::string kFolder = std::string(SHERLOCK_DATA_DIR) + "/mosd-learn";
 std::vector<MosdSceneResult> RunAll() {
   EXPECT_TRUE(std::filesystem::exists(kFolder + "/learn0.pcd"))
       << "mOSD data missing: expected " << kFolder << "/learn0..44.pcd (see ../shared/data)";
-  auto spec = LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   EXPECT_TRUE(spec.ok()) << spec.status();
   if (!spec.ok()) return {};
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
@@ -71,9 +72,9 @@ TEST(MosdSegmentation, FiguresDoNotSlideBack) {
     double recall, precision;
   };
   const auto odd = SummarizeMosd(results, [](int i) { return i % 2 == 1; });
-  for (const Floor& f : {Floor{"all", 0.96, 0.96}, Floor{"boxes", 0.94, 1.0},
-                         Floor{"stacked", 1.0, 1.0}, Floor{"occluded", 1.0, 1.0},
-                         Floor{"cylindric", 0.95, 0.90}}) {
+  for (const Floor& f :
+       {Floor{"all", 0.96, 0.96}, Floor{"boxes", 0.94, 1.0}, Floor{"stacked", 1.0, 1.0},
+        Floor{"occluded", 1.0, 1.0}, Floor{"cylindric", 0.95, 0.90}}) {
     const MosdSummary& s = Find(odd, f.category);
     EXPECT_GE(s.counts.recall(), f.recall) << "odd scenes, " << f.category;
     EXPECT_GE(s.counts.precision(), f.precision) << "odd scenes, " << f.category;
