@@ -1,0 +1,4 @@
+# Integration tests: sherlockd and the CLI as real processes over loopback DDS.
+sherlock_test(daemon_test SOURCES daemon_process.cc daemon_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(daemon_test sherlockd sherlock)

@@ -1,0 +1,112 @@
+#include "daemon_process.h"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+namespace sherlock::testing {
+namespace {
+
+pid_t Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, int out_fd) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // Child: only async-signal-safe work until exec.
+  dup2(out_fd, STDOUT_FILENO);
+  dup2(out_fd, STDERR_FILENO);
+  for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  execv(args[0], args.data());
+  _exit(127);
+}
+
+int WaitFor(pid_t pid, int timeout_ms) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (true) {
+    int status = 0;
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (std::chrono::steady_clock::now() > give_up) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv,
+                           const std::vector<std::string>& env) {
+  char path[] = "/tmp/sherlock-child-XXXXXX";
+  const int fd = mkstemp(path);
+  log_path_ = path;
+  pid_ = Spawn(argv, env, fd);
+  close(fd);
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ > 0) Stop(SIGKILL, 5000);
+  unlink(log_path_.c_str());
+}
+
+int ChildProcess::Stop(int signal, int timeout_ms) {
+  if (pid_ <= 0) return -1;
+  kill(pid_, signal);
+  const int status = WaitFor(pid_, timeout_ms);
+  if (status != -1) pid_ = -1;
+  return status;
+}
+
+int ChildProcess::Wait(int timeout_ms) {
+  if (pid_ <= 0) return -1;
+  const int status = WaitFor(pid_, timeout_ms);
+  if (status != -1) pid_ = -1;
+  return status;
+}
+
+std::string ChildProcess::Output() const {
+  std::ifstream in(log_path_);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string BinaryPath(const std::string& name) {
+  return std::string(SHERLOCK_BINARY_DIR) + "/bin/" + name;
+}
+
+int TestDomain() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return 1 + static_cast<int>(std::hash<std::string>{}(std::string(info->test_suite_name()) + "." +
+                                                       info->name()) %
+                              90);
+}
+
+int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeout_ms) {
+  char path[] = "/tmp/sherlock-cmd-XXXXXX";
+  const int fd = mkstemp(path);
+  const pid_t pid = Spawn(argv, {}, fd);
+  close(fd);
+  int status = WaitFor(pid, timeout_ms);
+  if (status == -1) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    status = -1;
+  }
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  out = s.str();
+  unlink(path);
+  if (status == -1) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace sherlock::testing

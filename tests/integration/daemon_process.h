@@ -1,0 +1,44 @@
+#pragma once
+
+// Starts sherlockd (or any command) as a child process for integration tests, and stops it.
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace sherlock::testing {
+
+/// A child process with its stdout and stderr in a file. The destructor kills what is left.
+class ChildProcess {
+ public:
+  /// Starts `argv` (argv[0] is a path) with extra environment entries "K=V".
+  ChildProcess(const std::vector<std::string>& argv, const std::vector<std::string>& env = {});
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// Sends `signal` and waits up to `timeout_ms` for the exit; returns the exit status as
+  /// waitpid gives it, or -1 if it did not exit in time.
+  int Stop(int signal, int timeout_ms = 10000);
+  /// Waits for the process to exit by itself; -1 on timeout.
+  int Wait(int timeout_ms);
+  bool running() const { return pid_ > 0; }
+  /// What the process wrote so far.
+  std::string Output() const;
+
+ private:
+  pid_t pid_ = -1;
+  std::string log_path_;
+};
+
+/// Path of a built executable: bin/<name> under the build folder.
+std::string BinaryPath(const std::string& name);
+
+/// A DDS domain of the test's own (from the test's name), so parallel tests never meet.
+int TestDomain();
+
+/// Runs a command to completion; returns its exit code and puts its stdout in `out`.
+int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeout_ms = 20000);
+
+}  // namespace sherlock::testing
