@@ -34,6 +34,7 @@ void ApplyKinectModel(const KinectModel& model, uint64_t seed, const DepthImage&
   const float step = static_cast<float>(model.disparity_step_px);
   const float inv_step = step > 0 ? 1.0f / step : 0.0f;
   const uint32_t dark_threshold = static_cast<uint32_t>(model.dark_dropout * 65536.0);
+  const uint32_t shiny_threshold = static_cast<uint32_t>(model.shiny_dropout * 65536.0);
   const uint64_t seed_mix = SplitMix64(seed);
   const int rgb_span = 2 * model.rgb_noise + 1;
   for (int y = 0; y < h; ++y) {
@@ -60,6 +61,10 @@ void ApplyKinectModel(const KinectModel& model, uint64_t seed, const DepthImage&
         continue;
       }
       if ((flags[i] & kPixelDark) != 0 && (SplitMix64(bits + 1) >> 48) < dark_threshold) {
+        out = nan;
+        continue;
+      }
+      if ((flags[i] & kPixelShiny) != 0 && (SplitMix64(bits + 2) >> 48) < shiny_threshold) {
         out = nan;
         continue;
       }

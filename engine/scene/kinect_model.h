@@ -14,6 +14,7 @@ enum PixelFlag : uint8_t {
   kPixelSpecular = 2,     // a shiny surface facing the camera: the pattern is washed out
   kPixelTransparent = 4,  // inside the outline of a transparent object
   kPixelMixed = 8,        // motion blur mixed surfaces at different depths
+  kPixelShiny = 16,       // a shiny surface: it mirrors most of the pattern away
 };
 
 /// A Kinect-like (structured light) depth sensor. Noise is added to the disparity, which makes
@@ -27,6 +28,7 @@ struct KinectModel {
   double min_range_m = 0.45;                   // Default 0.45 m: nearer is invalid.
   double max_range_m = 4.5;                    // Default 4.5 m: farther is invalid.
   double dark_dropout = 0.7;                   // Default: 70% of dark pixels have no depth.
+  double shiny_dropout = 0.6;                  // Default: 60% of shiny pixels have no depth.
   /// A pixel whose 4-neighbour is nearer by more than max(edge_jump_m, edge_jump_rel * z) lies
   /// in the shadow of a depth edge and has no depth. Defaults 0.03 m and 4%.
   double edge_jump_m = 0.03;

@@ -18,7 +18,7 @@ enum class PrimitiveKind : uint8_t {
 /// How a surface looks to a Kinect.
 enum class Surface : uint8_t {
   kMatte,
-  kShiny,        // specular where it faces the camera: no depth there
+  kShiny,        // metal: little depth anywhere, none where it faces the camera
   kTransparent,  // no depth inside its outline; the colour behind shows through, brightened
 };
 

@@ -131,6 +131,7 @@ void CastPrimitive(const Primitive& p, const Eigen::Isometry3f& X_WC, const Intr
       Rgb8 c{Scale(a.r, shade), Scale(a.g, shade), Scale(a.b, shade)};
       uint8_t flags = dark ? kPixelDark : 0;
       if (p.surface == Surface::kShiny) {
+        flags |= kPixelShiny;
         const float cos_view = -(R_WP.transpose() * n_W).dot(d_P) / d_P.norm();
         if (cos_view > kSpecularCos) {
           flags |= kPixelSpecular;

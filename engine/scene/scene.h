@@ -43,7 +43,7 @@ struct SceneObject {
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   Rgb8 cap_albedo;      // bottles only
-  bool shiny = false;   // metal: no depth where it faces the camera
+  bool shiny = false;   // metal: little depth, none where it faces the camera
   bool present = true;  // false until a place event when the description says so
   uint16_t label = 0;
 };

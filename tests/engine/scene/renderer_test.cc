@@ -199,3 +199,30 @@ TEST(SceneRenderer, MotionBlurAveragesSubframes) {
 
 }  // namespace
 }  // namespace sherlock
+
+namespace sherlock {
+namespace {
+
+TEST(SceneRenderer, ShinySurfacesFacingTheCameraLoseDepth) {
+  Scene scene = Breakfast();
+  const Eigen::Isometry3d X_WC = scene.DefaultCameraPose();
+  const uint16_t plate = scene.FindObject("plate")->label;
+  const auto valid_share = [&](const Frame& f) {
+    int n = 0, valid = 0;
+    for (size_t i = 0; i < f.depth_m.size(); ++i) {
+      if (f.ground_truth->labels[i] != plate) continue;
+      ++n;
+      valid += f.depth_m[i] == f.depth_m[i];
+    }
+    return static_cast<double>(valid) / std::max(n, 1);
+  };
+  const double matte = valid_share(SceneRenderer::Render(scene, X_WC, 1));
+  scene.FindObject("plate")->shiny = true;
+  const double shiny = valid_share(SceneRenderer::Render(scene, X_WC, 1));
+  EXPECT_GT(matte, 0.85);
+  EXPECT_GT(shiny, 0.2);  // some depth survives
+  EXPECT_LT(shiny, 0.6);
+}
+
+}  // namespace
+}  // namespace sherlock
