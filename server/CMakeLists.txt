@@ -26,21 +26,24 @@ endfunction()
 sherlock_helper(pipeline offline/pipeline_main.cc)
 sherlock_helper(annotators offline/annotators_main.cc)
 sherlock_helper(evaluate offline/evaluate_main.cc)
+sherlock_helper(kb offline/kb_main.cc)
+sherlock_helper(plan offline/plan_main.cc)
 sherlock_helper(analyze offline/analyze_main.cc)
 target_link_libraries(sherlock-analyze PRIVATE nlohmann_json::nlohmann_json opencv_core
                                                opencv_imgproc opencv_imgcodecs)
 target_include_directories(sherlock-analyze SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-sherlock_helper(kb offline/kb_main.cc)
-sherlock_helper(plan offline/plan_main.cc)
 
 # sherlockd itself.
 file(GLOB daemon_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/daemon/*.cc)
 list(FILTER daemon_sources EXCLUDE REGEX "_main\\.cc$")
 sherlock_library(daemon SOURCES ${daemon_sources})
 target_link_libraries(sherlock_daemon PUBLIC sherlock::server sherlock::service sherlock::query
+                                             sherlock::kb sherlock::belief
                                       PRIVATE yaml-cpp)
 add_executable(sherlockd daemon/sherlockd_main.cc)
 sherlock_warnings(sherlockd)
 target_link_libraries(sherlockd PRIVATE sherlock::daemon CLI11::CLI11)
 set_target_properties(sherlockd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS sherlockd RUNTIME DESTINATION bin)
+sherlock_helper(episodes offline/episodes_main.cc)
+target_link_libraries(sherlock-episodes PRIVATE sherlock::belief)

@@ -16,6 +16,7 @@ const std::vector<HelperCommand>& HelperCommands() {
       {"pipeline", "run a pipeline in-process on a frame and print per-annotator times"},
       {"annotators", "list the registered annotators and their descriptors (offline)"},
       {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
+      {"episodes", "the paper's pick-and-place episodes table: belief-state sizes, filters off/on"},
       {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
       {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
       {"analyze", "run a pipeline in-process on one input and print its hypotheses as JSON"},

@@ -30,7 +30,7 @@ const std::vector<PaperEpisodeSpec>& PaperEpisodes() {
 std::vector<MapRegion> PaperEpisodeRegions() {
   return {{"counter_top",
            {-kCounterHalfX, kCounterY0, kCounterTop - 0.02},
-           {kCounterHalfX, kCounterY1, kCounterTop + 0.45}}};
+           {kCounterHalfX, kCounterY1, kCounterTop + 0.22}}};  // a held object is above it
 }
 
 Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed, double rate_hz) {

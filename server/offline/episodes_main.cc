@@ -1,0 +1,74 @@
+// sherlock-episodes (`sherlock episodes`): the paper's table of pick-and-place episodes (9, 15,
+// 20 and 25 objects; 3, 4, 6 and 10 tasks; the camera panning with fast, blurring head moves),
+// rebuilt as synthetic episodes and run renderer -> continuous pipeline -> belief state with the
+// frame filters off and on. Prints the objects in the belief state next to RoboSherlock's.
+// Ground truth is used only to count the true objects after each run.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "annotators/register.h"
+#include "engine/belief/paper_episodes.h"
+#include "engine/pipeline/pipeline.h"
+#include "server/common/paths.h"
+
+int main(int argc, char** argv) {
+  using namespace sherlock;
+  CLI::App app{"Rebuild the paper's pick-and-place episodes table for Sherlock"};
+  app.name("sherlock episodes");
+  std::string pipeline_name = "continuous";
+  uint64_t seed = 101;  // seeds up to 100 are for tuning
+  double rate_hz = 10.0;
+  app.add_option("--pipeline", pipeline_name, "pipeline name in config/pipelines, or a file")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "scene seed (seeds below 101 were used for tuning)")
+      ->capture_default_str();
+  app.add_option("--rate", rate_hz, "frame rate in Hz")->capture_default_str();
+  int only = 0;
+  app.add_option("--only", only, "run only the episode with this many objects (9, 15, 20, 25)");
+  CLI11_PARSE(app, argc, argv);
+
+  auto spec = LoadPipelineSpec(PipelinePath(pipeline_name));
+  if (!spec.ok()) {
+    std::fprintf(stderr, "sherlock episodes: %s\n", spec.status().ToString().c_str());
+    return 2;
+  }
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  if (!pipeline.ok()) {
+    std::fprintf(stderr, "sherlock episodes: %s\n", pipeline.status().ToString().c_str());
+    return 2;
+  }
+  std::printf("%-8s %-6s %-6s | %-13s %-13s | %-13s %-13s\n", "objects", "tasks", "frames",
+              "RS filters off", "RS filters on", "filters off", "filters on");
+  int exact = 0;
+  int episodes = 0;
+  for (const PaperEpisodeSpec& episode : PaperEpisodes()) {
+    if (only != 0 && episode.objects != only) continue;
+    ++episodes;
+    auto scene = MakePaperEpisodeScene(episode, seed, rate_hz);
+    if (!scene.ok()) {
+      std::fprintf(stderr, "sherlock episodes: %s\n", scene.status().ToString().c_str());
+      return 2;
+    }
+    BeliefStateOptions on;
+    on.regions = PaperEpisodeRegions();
+    BeliefStateOptions off = on;
+    off.filters.blur = off.filters.camera_motion = off.filters.static_scene = false;
+    off.filters.region_of_interest = false;
+    auto with_off = RunEpisode(*scene, *pipeline, off);
+    auto with_on = RunEpisode(*scene, *pipeline, on);
+    if (!with_off.ok() || !with_on.ok()) {
+      std::fprintf(stderr, "sherlock episodes: %s\n",
+                   (with_off.ok() ? with_on.status() : with_off.status()).ToString().c_str());
+      return 1;
+    }
+    exact += with_on->believed_objects == with_on->true_objects;
+    std::printf("%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d (%d of %d frames used)\n",
+                episode.objects, episode.tasks, with_on->frames, episode.robosherlock_filters_off,
+                episode.robosherlock_filters_on, with_off->believed_objects,
+                with_on->believed_objects, with_on->frames_used, with_on->frames);
+    std::fflush(stdout);
+  }
+  std::printf("filters on: exact count in %d of %d episodes\n", exact, episodes);
+  return exact == episodes ? 0 : 1;
+}
