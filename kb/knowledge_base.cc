@@ -28,7 +28,7 @@ KnowledgeBase::KnowledgeBase(Ontology ontology) : ontology_(std::move(ontology))
     const ClassInfo& info = ontology_.Class(c);
     const std::string attribute = info.Annotation(kQueryAttribute);
     const std::string value = info.Annotation(kQueryValue);
-    if (!attribute.empty() && !value.empty()) appearance_.emplace(std::pair{attribute, value}, c);
+    if (!attribute.empty() && !value.empty()) appearance_.emplace(attribute + ":" + value, c);
   }
 }
 
@@ -81,7 +81,7 @@ std::vector<UsualPlace> KnowledgeBase::UsualPlaces(ClassId cls) const {
 
 std::optional<ClassId> KnowledgeBase::AppearanceClass(const std::string& attribute,
                                                       const std::string& value) const {
-  const auto it = appearance_.find({attribute, value});
+  const auto it = appearance_.find(attribute + ":" + value);
   if (it == appearance_.end()) return std::nullopt;
   return it->second;
 }

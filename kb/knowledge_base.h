@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -71,7 +72,7 @@ class KnowledgeBase {
   std::optional<PropertyId> visual_property_;
   std::optional<PropertyId> found_in_;
   std::optional<PropertyId> found_on_;
-  std::map<std::pair<std::string, std::string>, ClassId> appearance_;  // (attribute, value)
+  std::unordered_map<std::string, ClassId> appearance_;  // "attribute:value" -> class
 };
 
 }  // namespace sherlock::kb

@@ -70,46 +70,76 @@ std::string MatchResult::Explain() const {
   return out;
 }
 
+// What kind of check an attribute needs, decided once per attribute rather than per object.
+enum class CheckKind { kClass, kQuantity, kLocation, kContains, kPartOf, kObjPart, kPose, kSymbol };
+
+CheckKind KindOf(const std::string& name) {
+  if (name == "type" || name == "class") return CheckKind::kClass;
+  if (IsQuantity(name)) return CheckKind::kQuantity;
+  if (name == "location" || name == "category") return CheckKind::kLocation;
+  if (name == "contains") return CheckKind::kContains;
+  if (name == "part-of") return CheckKind::kPartOf;
+  if (name == "obj-part") return CheckKind::kObjPart;
+  if (name == "pose") return CheckKind::kPose;
+  return CheckKind::kSymbol;
+}
+
 // One Match() call: caches class lookups and the objects nested descriptions stand for.
 class MatchRun {
  public:
   MatchRun(const Matcher& m, const std::vector<CandidateObject>& candidates)
       : m_(m), kb_(m.kb_), o_(m.options_), candidates_(candidates) {}
 
-  // Every candidate held against `d`.
-  Result<std::vector<ObjectMatch>> Evaluate(const query::Description& d) {
-    std::optional<ClassId> type;
-    if (!IsGenericType(d.type)) {
-      SHERLOCK_ASSIGN_OR_RETURN(type, AskedClass(d.type));
-    }
-    std::vector<ObjectMatch> out(candidates_.size());
+  struct Outcome {
+    size_t index = 0;
+    size_t failed = 0;
+    double confidence = 1.0;
+  };
+
+  // Every candidate held against `d`, counting failures only (no texts: the hot path).
+  Result<std::vector<Outcome>> EvaluateAll(const query::Description& d) {
+    SHERLOCK_ASSIGN_OR_RETURN(std::optional<ClassId> type, TypeOf(d));
+    std::vector<CheckKind> kinds;
+    for (const query::Attribute& a : d.attributes) kinds.push_back(KindOf(a.name));
+    const bool saved = detail_;
+    detail_ = false;
+    std::vector<Outcome> out(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
-      ObjectMatch& match = out[i];
-      match.id = candidates_[i].id;
-      match.index = i;
-      match.checks.reserve(d.attributes.size() + 1);
-      if (type) match.checks.push_back(CheckClass("type", d.type, *type, candidates_[i]));
-      for (const query::Attribute& a : d.attributes) {
-        SHERLOCK_ASSIGN_OR_RETURN(AttributeCheck check, Check(a, candidates_[i], i));
-        if (a.negated) {
-          check.passed = !check.passed;
-          check.attribute = "not " + check.attribute;
-          check.confidence = 1.0;
-        }
-        match.checks.push_back(std::move(check));
+      auto outcome = EvaluateOne(d, kinds, type, i, nullptr);
+      if (!outcome.ok()) {
+        detail_ = saved;
+        return outcome.status();
       }
-      for (const AttributeCheck& c : match.checks) match.confidence *= c.confidence;
+      out[i] = *outcome;
     }
+    detail_ = saved;
     return out;
+  }
+
+  // One candidate against `d`, with every check and its texts.
+  Result<ObjectMatch> Detailed(const query::Description& d, size_t i) {
+    SHERLOCK_ASSIGN_OR_RETURN(std::optional<ClassId> type, TypeOf(d));
+    std::vector<CheckKind> kinds;
+    for (const query::Attribute& a : d.attributes) kinds.push_back(KindOf(a.name));
+    const bool saved = detail_;
+    detail_ = true;
+    ObjectMatch match;
+    match.id = candidates_[i].id;
+    match.index = i;
+    auto outcome = EvaluateOne(d, kinds, type, i, &match.checks);
+    detail_ = saved;
+    if (!outcome.ok()) return outcome.status();
+    match.confidence = outcome->confidence;
+    return match;
   }
 
   // The indices of the candidates matching nested `d`; `the` requires exactly one.
   Result<std::vector<size_t>> Set(const query::Description& d) {
     if (auto it = sets_.find(&d); it != sets_.end()) return it->second;
-    SHERLOCK_ASSIGN_OR_RETURN(std::vector<ObjectMatch> all, Evaluate(d));
+    SHERLOCK_ASSIGN_OR_RETURN(std::vector<Outcome> all, EvaluateAll(d));
     std::vector<size_t> set;
-    for (const ObjectMatch& m : all) {
-      if (m.failures() == 0) set.push_back(m.index);
+    for (const Outcome& m : all) {
+      if (m.failed == 0) set.push_back(m.index);
     }
     if (d.determiner == query::Determiner::kDefinite && set.size() != 1) {
       return Ambiguity(d, set);
@@ -127,10 +157,83 @@ class MatchRun {
   }
 
  private:
+  Result<std::optional<ClassId>> TypeOf(const query::Description& d) {
+    if (IsGenericType(d.type)) return std::optional<ClassId>();
+    SHERLOCK_ASSIGN_OR_RETURN(ClassId type, AskedClass(d.type));
+    return std::optional<ClassId>(type);
+  }
+
+  Result<Outcome> EvaluateOne(const query::Description& d, const std::vector<CheckKind>& kinds,
+                              const std::optional<ClassId>& type, size_t i,
+                              std::vector<AttributeCheck>* checks) {
+    Outcome outcome;
+    outcome.index = i;
+    const auto add = [&](AttributeCheck check) {
+      outcome.failed += check.passed ? 0 : 1;
+      outcome.confidence *= check.confidence;
+      if (checks != nullptr) checks->push_back(std::move(check));
+    };
+    if (type) add(CheckClass("type", d.type, *type, candidates_[i]));
+    for (size_t k = 0; k < d.attributes.size(); ++k) {
+      const query::Attribute& a = d.attributes[k];
+      SHERLOCK_ASSIGN_OR_RETURN(AttributeCheck check, Check(a, kinds[k], candidates_[i], i));
+      if (a.negated) {
+        check.passed = !check.passed;
+        if (detail_) check.attribute = "not " + check.attribute;
+        check.confidence = 1.0;
+      }
+      add(std::move(check));
+    }
+    return outcome;
+  }
+
+  // A class named in the query, looked up once per run.
   Result<ClassId> AskedClass(const std::string& name) {
-    auto cls = kb_.FindClass(name);
-    if (!cls.ok()) return FailedPrecondition(cls.status().message() + " in the knowledge base");
-    return *cls;
+    auto it = asked_.find(name);
+    if (it == asked_.end()) {
+      auto cls = kb_.FindClass(name);
+      Result<ClassId> r = cls.ok() ? Result<ClassId>(*cls)
+                                   : Result<ClassId>(FailedPrecondition(cls.status().message() +
+                                                                        " in the knowledge base"));
+      it = asked_.emplace(name, std::move(r)).first;
+    }
+    return it->second;
+  }
+
+  // A check; its texts are kept only when details are asked for (the hot path only counts).
+  AttributeCheck Make(std::string_view attribute, bool passed, std::string_view wanted,
+                      std::string_view had, double confidence = 1.0) const {
+    AttributeCheck check;
+    check.passed = passed;
+    check.confidence = confidence;
+    if (detail_) {
+      check.attribute = attribute;
+      check.wanted = wanted;
+      check.had = had;
+    }
+    return check;
+  }
+
+  // KnowledgeBase::ValueSatisfies, remembered per attribute for the few distinct values objects
+  // are annotated with.
+  bool Satisfies(const query::Attribute& a, const std::string& asked,
+                 const std::string& annotated) {
+    if (asked == annotated) return true;
+    auto& memo = satisfies_[&a];
+    for (const auto& [value, result] : memo) {
+      if (value == annotated) return result;
+    }
+    const bool result = kb_.ValueSatisfies(a.name, asked, annotated);
+    memo.emplace_back(annotated, result);
+    return result;
+  }
+
+  // The printed form of a query node, made once per run.
+  template <typename Node>
+  const std::string& Printed(const Node& node) {
+    auto it = printed_.find(&node);
+    if (it == printed_.end()) it = printed_.emplace(&node, query::Print(node)).first;
+    return it->second;
   }
 
   // The class of an object by its class name, cached; nullopt when unknown to the ontology.
@@ -146,28 +249,34 @@ class MatchRun {
 
   AttributeCheck CheckClass(const std::string& attribute, const std::string& wanted, ClassId asked,
                             const CandidateObject& c) {
-    AttributeCheck check{attribute, false, wanted, c.class_name.empty() ? "no class" : c.class_name,
-                         c.class_confidence};
     const auto cls = ObjectClass(c.class_name);
-    check.passed = cls && kb_.IsSubClassOf(*cls, asked);
-    return check;
+    return Make(attribute, cls && kb_.IsSubClassOf(*cls, asked), wanted,
+                c.class_name.empty() ? "no class" : c.class_name, c.class_confidence);
   }
 
-  Result<AttributeCheck> Check(const query::Attribute& a, const CandidateObject& c, size_t self) {
-    const std::string& name = a.name;
-    if (name == "type" || name == "class") {
-      const std::string word = Word(a.value);
-      if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a class name");
-      SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
-      return CheckClass(name, word, asked, c);
-    }
-    if (IsQuantity(name)) return CheckQuantity(a, c);
-    if (name == "location" || name == "category") return CheckLocation(a, c, self);
-    if (name == "contains") return CheckContains(a, c);
-    if (name == "part-of") return CheckPartOf(a, c, self);
-    if (name == "obj-part") return CheckObjPart(a, c);
-    if (name == "pose") {
-      return AttributeCheck{name, c.X_WO.has_value(), "a pose", c.X_WO ? "a pose" : "no pose"};
+  Result<AttributeCheck> Check(const query::Attribute& a, CheckKind kind, const CandidateObject& c,
+                               size_t self) {
+    switch (kind) {
+      case CheckKind::kClass: {
+        const std::string word = Word(a.value);
+        if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a class name");
+        SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
+        return CheckClass(a.name, word, asked, c);
+      }
+      case CheckKind::kQuantity:
+        return CheckQuantity(a, c);
+      case CheckKind::kLocation:
+        return CheckLocation(a, c, self);
+      case CheckKind::kContains:
+        return CheckContains(a, c);
+      case CheckKind::kPartOf:
+        return CheckPartOf(a, c, self);
+      case CheckKind::kObjPart:
+        return CheckObjPart(a, c);
+      case CheckKind::kPose:
+        return Make(a.name, c.X_WO.has_value(), "a pose", c.X_WO ? "a pose" : "no pose");
+      case CheckKind::kSymbol:
+        break;
     }
     return CheckSymbol(a, c);
   }
@@ -176,24 +285,27 @@ class MatchRun {
   Result<AttributeCheck> CheckSymbol(const query::Attribute& a, const CandidateObject& c) {
     const std::string asked = Word(a.value);
     if (asked.empty()) return InvalidArgument(query::Print(a) + ": expected a word");
-    AttributeCheck check{a.name, false, asked, "nothing annotated", 1.0};
     const auto it = c.symbols.find(a.name);
-    if (it == c.symbols.end() || it->second.empty()) return check;
-    check.had = it->second.front().value;
-    check.confidence = it->second.front().confidence;
+    if (it == c.symbols.end() || it->second.empty()) {
+      return Make(a.name, false, asked, "nothing annotated");
+    }
     for (size_t k = 0; k < it->second.size(); ++k) {
       const ScoredValue& v = it->second[k];
-      if ((k == 0 || v.confidence >= o_.min_share) && kb_.ValueSatisfies(a.name, asked, v.value)) {
-        check.passed = true;
-        check.had = v.value;
-        check.confidence = v.confidence;
-        break;
+      if ((k == 0 || v.confidence >= o_.min_share) && Satisfies(a, asked, v.value)) {
+        return Make(a.name, true, asked, v.value, v.confidence);
       }
     }
-    return check;
+    return Make(a.name, false, asked, it->second.front().value, it->second.front().confidence);
   }
 
-  Result<AttributeCheck> CheckQuantity(const query::Attribute& a, const CandidateObject& c) {
+  struct Bounds {
+    double low = -INFINITY, high = INFINITY;
+    bool low_open = false, high_open = false;
+  };
+
+  // The interval a quantity attribute asks for, in base units; worked out once per attribute.
+  Result<Bounds> BoundsOf(const query::Attribute& a) {
+    if (auto it = bounds_.find(&a); it != bounds_.end()) return it->second;
     const query::Dimension dimension = DimensionOfQuantity(a.name);
     const auto in_base = [&](const query::Number& n) -> Result<double> {
       if (query::DimensionOf(n) != dimension && !n.unit.empty()) {
@@ -201,34 +313,41 @@ class MatchRun {
       }
       return query::InBaseUnit(n);
     };
-    double low = -INFINITY, high = INFINITY;
-    bool low_open = false, high_open = false;
+    Bounds b;
     if (a.value.Is<query::Number>()) {
       SHERLOCK_ASSIGN_OR_RETURN(double v, in_base(a.value.As<query::Number>()));
-      low = v * (1 - o_.tolerance);
-      high = v * (1 + o_.tolerance);
+      b.low = v * (1 - o_.tolerance);
+      b.high = v * (1 + o_.tolerance);
     } else if (a.value.Is<query::Comparison>()) {
       const auto& cmp = a.value.As<query::Comparison>();
       SHERLOCK_ASSIGN_OR_RETURN(double v, in_base(cmp.bound));
       using Op = query::ComparisonOp;
-      if (cmp.op == Op::kGreater || cmp.op == Op::kGreaterEqual) low = v;
-      if (cmp.op == Op::kLess || cmp.op == Op::kLessEqual) high = v;
-      low_open = cmp.op == Op::kGreater;
-      high_open = cmp.op == Op::kLess;
+      if (cmp.op == Op::kGreater || cmp.op == Op::kGreaterEqual) b.low = v;
+      if (cmp.op == Op::kLess || cmp.op == Op::kLessEqual) b.high = v;
+      b.low_open = cmp.op == Op::kGreater;
+      b.high_open = cmp.op == Op::kLess;
     } else if (a.value.Is<query::Range>()) {
-      SHERLOCK_ASSIGN_OR_RETURN(low, in_base(a.value.As<query::Range>().low));
-      SHERLOCK_ASSIGN_OR_RETURN(high, in_base(a.value.As<query::Range>().high));
+      SHERLOCK_ASSIGN_OR_RETURN(b.low, in_base(a.value.As<query::Range>().low));
+      SHERLOCK_ASSIGN_OR_RETURN(b.high, in_base(a.value.As<query::Range>().high));
     } else {
       return InvalidArgument(query::Print(a) + ": expected a number, a comparison or a range");
     }
-    const std::string unit = dimension == query::Dimension::kVolume ? " m^3" : " m";
-    AttributeCheck check{a.name, false, query::Print(a.value), "unknown", 1.0};
+    bounds_.emplace(&a, b);
+    return b;
+  }
+
+  Result<AttributeCheck> CheckQuantity(const query::Attribute& a, const CandidateObject& c) {
+    SHERLOCK_ASSIGN_OR_RETURN(const Bounds b, BoundsOf(a));
+    const double low = b.low, high = b.high;
+    const bool low_open = b.low_open, high_open = b.high_open;
+    const query::Dimension dimension = DimensionOfQuantity(a.name);
     const auto it = c.quantities.find(a.name);
-    if (it == c.quantities.end()) return check;
+    if (it == c.quantities.end()) return Make(a.name, false, Printed(a.value), "unknown");
     const double v = it->second;
-    check.had = FormatNumber(v) + unit;
-    check.passed = (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
-    return check;
+    const bool passed = (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+    return Make(a.name, passed, Printed(a.value),
+                detail_ ? FormatNumber(v) + (dimension == query::Dimension::kVolume ? " m^3" : " m")
+                        : std::string());
   }
 
   Result<AttributeCheck> CheckLocation(const query::Attribute& a, const CandidateObject& c,
@@ -237,21 +356,21 @@ class MatchRun {
     const std::string region = c.region.empty() ? "no region" : c.region;
     if (v.Is<query::Category>()) {
       const std::string& want = v.As<query::Category>().name;
-      return AttributeCheck{a.name, c.region_category == want, want, c.region_category};
+      return Make(a.name, c.region_category == want, want, c.region_category);
     }
     if (!v.Is<query::Relation>()) {
       const std::string want = Word(v);
       if (want.empty()) return InvalidArgument(query::Print(a) + ": expected a region or relation");
-      return AttributeCheck{a.name, c.region == want || c.region_category == want, want, region};
+      return Make(a.name, c.region == want || c.region_category == want, want, region);
     }
     const auto& relation = v.As<query::Relation>();
     const query::Value& target = *relation.target;
-    const std::string wanted = query::Print(v);
+    const std::string& wanted = Printed(v);
     if (target.Is<query::Category>() || !Word(target).empty()) {
       // A region of the semantic map, by name or category.
       const std::string want =
           target.Is<query::Category>() ? target.As<query::Category>().name : Word(target);
-      return AttributeCheck{a.name, c.region == want || c.region_category == want, wanted, region};
+      return Make(a.name, c.region == want || c.region_category == want, wanted, region);
     }
     std::vector<size_t> references;
     if (target.Is<query::ObjectId>()) {
@@ -264,18 +383,17 @@ class MatchRun {
     for (size_t r : references) {
       if (r != self && HoldsSpatially(relation.kind, c, candidates_[r], o_.viewer_W, o_.near_m,
                                       o_.on_tolerance_m)) {
-        return AttributeCheck{a.name, true, wanted, "#" + candidates_[r].id};
+        return Make(a.name, true, wanted, "#" + candidates_[r].id);
       }
     }
-    return AttributeCheck{a.name, false, wanted,
-                          references.empty() ? "no such reference object" : "elsewhere"};
+    return Make(a.name, false, wanted,
+                references.empty() ? "no such reference object" : "elsewhere");
   }
 
   Result<AttributeCheck> CheckContains(const query::Attribute& a, const CandidateObject& c) {
     const std::string had =
         c.contains.empty() ? "nothing" : std::to_string(c.contains.size()) + " objects";
-    if (a.value.Is<query::Nothing>())
-      return AttributeCheck{a.name, c.contains.empty(), "nothing", had};
+    if (a.value.Is<query::Nothing>()) return Make(a.name, c.contains.empty(), "nothing", had);
     std::vector<const query::Description*> wanted;
     if (const query::Description* d = a.value.description()) wanted.push_back(d);
     if (a.value.Is<query::List>()) {
@@ -290,9 +408,9 @@ class MatchRun {
         return std::find(c.contains.begin(), c.contains.end(), candidates_[i].id) !=
                c.contains.end();
       });
-      if (!inside) return AttributeCheck{a.name, false, query::Print(*d), had};
+      if (!inside) return Make(a.name, false, Printed(*d), had);
     }
-    return AttributeCheck{a.name, true, query::Print(a.value), had};
+    return Make(a.name, true, Printed(a.value), had);
   }
 
   Result<AttributeCheck> CheckPartOf(const query::Attribute& a, const CandidateObject& c,
@@ -300,17 +418,17 @@ class MatchRun {
     const std::string had = c.part_of.empty() ? "no whole" : "#" + c.part_of;
     if (a.value.Is<query::ObjectId>()) {
       const std::string& id = a.value.As<query::ObjectId>().id;
-      return AttributeCheck{a.name, c.part_of == id, "#" + id, had};
+      return Make(a.name, c.part_of == id, "#" + id, had);
     }
     if (const query::Description* d = a.value.description()) {
       SHERLOCK_ASSIGN_OR_RETURN(std::vector<size_t> set, Set(*d));
       const bool part = std::any_of(set.begin(), set.end(), [&](size_t i) {
         return i != self && candidates_[i].id == c.part_of;
       });
-      return AttributeCheck{a.name, part, query::Print(*d), had};
+      return Make(a.name, part, Printed(*d), had);
     }
     const std::string word = Word(a.value);
-    return AttributeCheck{a.name, !word.empty() && c.part_of == word, word, had};
+    return Make(a.name, !word.empty() && c.part_of == word, word, had);
   }
 
   // (obj-part handle): some candidate that is part of this one is of the named class.
@@ -322,10 +440,10 @@ class MatchRun {
       if (other.part_of != c.id) continue;
       const auto cls = ObjectClass(other.class_name);
       if (cls && kb_.IsSubClassOf(*cls, asked)) {
-        return AttributeCheck{a.name, true, word, "#" + other.id};
+        return Make(a.name, true, word, "#" + other.id);
       }
     }
-    return AttributeCheck{a.name, false, word, "no such part"};
+    return Make(a.name, false, word, "no such part");
   }
 
   std::vector<size_t> IndicesOfId(const std::string& id) const {
@@ -342,6 +460,11 @@ class MatchRun {
   const std::vector<CandidateObject>& candidates_;
   std::unordered_map<std::string, std::optional<ClassId>> classes_;
   std::unordered_map<const query::Description*, std::vector<size_t>> sets_;
+  bool detail_ = false;
+  std::unordered_map<const query::Attribute*, Bounds> bounds_;
+  std::unordered_map<std::string, Result<ClassId>> asked_;
+  std::unordered_map<const void*, std::string> printed_;
+  std::unordered_map<const query::Attribute*, std::vector<std::pair<std::string, bool>>> satisfies_;
 };
 
 Matcher::Matcher(const KnowledgeBase& kb, MatchOptions options)
@@ -350,27 +473,33 @@ Matcher::Matcher(const KnowledgeBase& kb, MatchOptions options)
 Result<MatchResult> Matcher::Match(const query::Description& description,
                                    const std::vector<CandidateObject>& candidates) const {
   MatchRun run(*this, candidates);
-  SHERLOCK_ASSIGN_OR_RETURN(std::vector<ObjectMatch> all, run.Evaluate(description));
-  MatchResult result;
-  for (ObjectMatch& m : all) {
-    if (m.failures() == 0) result.matches.push_back(std::move(m));
+  SHERLOCK_ASSIGN_OR_RETURN(auto all, run.EvaluateAll(description));
+  std::vector<size_t> matched;
+  for (const auto& outcome : all) {
+    if (outcome.failed == 0) matched.push_back(outcome.index);
   }
-  const auto best_first = [](const ObjectMatch& a, const ObjectMatch& b) {
-    if (a.confidence != b.confidence) return a.confidence > b.confidence;
-    return a.id < b.id;
-  };
-  std::sort(result.matches.begin(), result.matches.end(), best_first);
-  if (description.determiner == query::Determiner::kDefinite && result.matches.size() > 1) {
-    std::vector<size_t> set;
-    for (const ObjectMatch& m : result.matches) set.push_back(m.index);
-    return run.Ambiguity(description, set);
+  std::sort(matched.begin(), matched.end(), [&](size_t a, size_t b) {
+    if (all[a].confidence != all[b].confidence) return all[a].confidence > all[b].confidence;
+    return candidates[a].id < candidates[b].id;
+  });
+  if (description.determiner == query::Determiner::kDefinite && matched.size() > 1) {
+    return run.Ambiguity(description, matched);
+  }
+  MatchResult result;
+  for (size_t i : matched) {
+    SHERLOCK_ASSIGN_OR_RETURN(ObjectMatch m, run.Detailed(description, i));
+    result.matches.push_back(std::move(m));
   }
   if (result.matches.empty()) {
-    std::stable_sort(all.begin(), all.end(), [](const ObjectMatch& a, const ObjectMatch& b) {
-      return a.failures() < b.failures();
-    });
-    all.resize(std::min(all.size(), options_.nearest_count));
-    result.nearest = std::move(all);
+    std::vector<size_t> order(all.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return all[a].failed < all[b].failed; });
+    order.resize(std::min(order.size(), options_.nearest_count));
+    for (size_t i : order) {
+      SHERLOCK_ASSIGN_OR_RETURN(ObjectMatch m, run.Detailed(description, i));
+      result.nearest.push_back(std::move(m));
+    }
   }
   return result;
 }

@@ -117,6 +117,9 @@ void Ontology::Finalize() {
     edges[c].push_back(0);  // owl:Thing
   }
   closure_.Compute(edges);
+  for (ClassId c = 0; c < classes_.size(); ++c) {
+    classes_by_local_name_[classes_[c].local_name].push_back(c);
+  }
 
   std::vector<std::vector<uint32_t>> property_edges(properties_.size());
   for (PropertyId p = 0; p < properties_.size(); ++p) {
@@ -127,16 +130,16 @@ void Ontology::Finalize() {
   // Nearest first: the class's own restrictions, then those of its ancestors, deeper ones (with
   // more ancestors of their own) before shallower ones.
   std::vector<ClassId> restricted;
+  std::vector<size_t> reach(classes_.size());
   for (ClassId a = 0; a < classes_.size(); ++a) {
     if (!classes_[a].restrictions.empty()) restricted.push_back(a);
+    reach[a] = closure_.CountReachable(a);
   }
   inherited_.assign(classes_.size(), {});
   for (ClassId c = 0; c < classes_.size(); ++c) {
     std::vector<std::pair<size_t, ClassId>> ancestors;  // (order key, class)
     for (ClassId a : restricted) {
-      if (closure_.Test(c, a)) {
-        ancestors.push_back({a == c ? 0 : SIZE_MAX - closure_.CountReachable(a), a});
-      }
+      if (closure_.Test(c, a)) ancestors.push_back({a == c ? 0 : SIZE_MAX - reach[a], a});
     }
     std::sort(ancestors.begin(), ancestors.end());
     for (const auto& [depth, a] : ancestors) {
@@ -177,6 +180,10 @@ std::optional<uint32_t> Ontology::FindByName(const std::vector<const Entity*>& e
 Result<ClassId> Ontology::FindClass(std::string_view name) const {
   if (auto it = class_by_iri_.find(std::string(name)); it != class_by_iri_.end()) {
     return it->second;
+  }
+  if (auto it = classes_by_local_name_.find(std::string(name));
+      it != classes_by_local_name_.end() && it->second.size() == 1) {
+    return it->second.front();
   }
   std::string error;
   if (auto id = FindByName(Pointers(classes_), name, &error)) return *id;

@@ -140,6 +140,7 @@ class Ontology {
   ClassClosure closure_;
   ClassClosure property_closure_;
   std::vector<std::vector<Restriction>> inherited_;
+  std::unordered_map<std::string, std::vector<ClassId>> classes_by_local_name_;
 };
 
 }  // namespace sherlock::kb

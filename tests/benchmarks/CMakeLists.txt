@@ -36,3 +36,10 @@ target_compile_definitions(frames_in_bench PRIVATE
 add_executable(belief_consumers_bench belief_consumers_bench.cc)
 sherlock_warnings(belief_consumers_bench)
 target_link_libraries(belief_consumers_bench PRIVATE sherlock::belief benchmark::benchmark)
+
+# The knowledge base: loading 10,000 classes, subsumption, planning, parse + match of 1,000
+# objects, each against a same-run baseline; medians and ratios printed at the end:
+#   kb_bench --benchmark_repetitions=5
+add_executable(kb_bench kb_bench.cc)
+sherlock_warnings(kb_bench)
+target_link_libraries(kb_bench PRIVATE sherlock::kb sherlock::annotators benchmark::benchmark)

@@ -82,7 +82,7 @@ TEST(OntologyTest, InstanceChecksAndAssertions) {
       capabilities.push_back(o->Individual(*a.object).local_name);
     }
   }
-  EXPECT_THAT(capabilities, ::testing::UnorderedElementsAre("depth", "color"));
+  EXPECT_THAT(capabilities, ::testing::UnorderedElementsAre("depth", "color", "localization"));
 }
 
 TEST(OntologyTest, NamesWithoutNamespaceCaseAndDashes) {
