@@ -8,6 +8,7 @@
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
 #include "annotators/preprocessing/organized_normals.h"
+#include "annotators/segmentation/flat_objects.h"
 #include "annotators/segmentation/organized_clusters.h"
 #include "annotators/segmentation/region_filter.h"
 #include "annotators/segmentation/support_planes.h"
@@ -20,6 +21,7 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<SupportPlanesAnnotator>();
   registry.Register<OrganizedClustersAnnotator>();
   registry.Register<RegionFilterAnnotator>();
+  registry.Register<FlatObjectsAnnotator>();
   registry.Register<ColorAnnotator>();
   registry.Register<GeometryAnnotator>();
   registry.Register<ShapeAnnotator>();

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -132,6 +133,41 @@ TEST(ContinuousPipeline, RoboSherlockSample) {
   EXPECT_GT(cas.scene().Get<BlurScore>()->laplacian_variance, 10.0);
   ASSERT_NE(cas.scene().Get<CameraMotion>(), nullptr);
   EXPECT_EQ(cas.scene().Get<CameraMotion>()->translation_m, 0.0);  // the first frame
+}
+
+// The knife lies flat on the counter: only the image-space segmenter, which the planner adds to
+// the continuous pipeline for cutlery, finds it.
+TEST(ContinuousPipeline, RoboSherlockKnifeWithFlatObjects) {
+  auto frame = LoadRoboSherlockFolder(kData + "/robosherlock-sample");
+  ASSERT_TRUE(frame.ok()) << frame.status();
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto at = std::find_if(spec->steps.begin(), spec->steps.end(),
+                         [](const StepSpec& s) { return s.annotator == "OrganizedClusters"; });
+  ASSERT_NE(at, spec->steps.end());
+  spec->steps.insert(at + 1, StepSpec{"FlatObjects", {}});
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  Cas cas(std::make_shared<const Frame>(std::move(frame).value()));
+  const FrameReport report = executor.Run(*pipeline, cas);
+  ASSERT_TRUE(report.ok()) << report.FirstError();
+  Print(cas);
+  int knives = 0;
+  for (const Hypothesis& h : cas.hypotheses()) {
+    const Roi& r = h.roi();
+    // The knife lies from about (400, 335) to (440, 270) in the image.
+    const bool over_knife =
+        r.x >= 380 && r.x + r.width <= 450 && r.y >= 260 && r.y + r.height <= 345;
+    if (!over_knife || h.Get<Cluster>()->source != "FlatObjects") continue;
+    ++knives;
+    EXPECT_EQ(h.Get<SemanticColor>()->color, "blue");
+    EXPECT_EQ(h.Get<Shape>()->shape, "flat");
+    // Only the handle half (7 cm of the 18) is found yet; the blade is missed.
+    EXPECT_GT(h.Get<Geometry>()->extent_m.head<2>().maxCoeff(), 0.06);
+  }
+  EXPECT_EQ(knives, 1);
 }
 
 TEST(ContinuousPipeline, PclMugScene) {
