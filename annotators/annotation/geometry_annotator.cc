@@ -48,12 +48,15 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
     std::vector<cv::Point2f> uv;
     uv.reserve(hyp.pixels().size());
     float top = 0.f;
-    for (int32_t i : hyp.pixels()) {
-      const Eigen::Vector3f& p = cloud->points_C[i];
+    // The rectangle from at most ~3000 points (its cost grows with the count); the top from all.
+    const size_t stride = std::max<size_t>(1, hyp.pixels().size() / 3000);
+    for (size_t k = 0; k < hyp.pixels().size(); ++k) {
+      const Eigen::Vector3f& p = cloud->points_C[hyp.pixels()[k]];
       if (!OrganizedCloud::Valid(p)) continue;
+      top = std::max(top, plane->HeightOf(p));
+      if (k % stride != 0) continue;
       const Eigen::Vector2f q = plane->PlaneCoordinates(p);
       uv.emplace_back(q.x(), q.y());
-      top = std::max(top, plane->HeightOf(p));
     }
     if (uv.size() < 3) continue;
     const cv::RotatedRect rect = cv::minAreaRect(uv);
