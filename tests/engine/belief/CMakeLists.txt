@@ -4,3 +4,6 @@ sherlock_test(belief_test
               LIBS sherlock::belief yaml-cpp)
 # Forks children and SIGKILLs them: its own target so that sanitizer stages can treat it apart.
 sherlock_test(belief_store_test SOURCES belief_store_test.cc LIBS sherlock::belief)
+# The paper's episodes at a reduced frame rate (the full ones: `sherlock episodes`).
+sherlock_test(paper_episodes_test SOURCES paper_episodes_test.cc
+              LIBS sherlock::belief sherlock::annotators LABELS slow)
