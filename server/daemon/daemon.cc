@@ -1,0 +1,169 @@
+#include "server/daemon/daemon.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "annotators/register.h"
+#include "kb/knowledge_base.h"
+#include "kb/robot/robot_description.h"
+#include "server/common/paths.h"
+#include "server/daemon/continuous_loop.h"
+#include "server/daemon/perception_handler.h"
+#include "server/daemon/source_factory.h"
+#include "server/service/health_publisher.h"
+#include "server/service/query_service.h"
+
+namespace sherlock {
+namespace {
+
+Result<std::string> ReadText(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) return NotFound("cannot open " + what + " '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string RobotPath(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
+  return ConfigDir() + "/robots/" + name + ".yaml";
+}
+
+}  // namespace
+
+struct Daemon::Impl {
+  DaemonConfig config;
+  PipelineSpec continuous_spec;
+  std::optional<Pipeline> continuous;
+  std::optional<kb::KnowledgeBase> kb;
+  std::unique_ptr<kb::Planner> planner;
+  std::unique_ptr<kb::Matcher> matcher;
+  std::unique_ptr<BeliefState> belief;
+  Executor loop_executor{2};
+  Executor query_executor{2};
+  std::unique_ptr<ContinuousLoop> loop;
+  std::unique_ptr<PerceptionHandler> handler;
+  std::unique_ptr<QueryService> service;
+  std::unique_ptr<HealthPublisher> health;
+  std::string source_name;
+
+  std::mutex latest_mu;
+  LatestAnalysis latest;
+  uint64_t belief_errors = 0;
+
+  // On the loop's thread after every frame: the belief state's consumers, then durability.
+  void Consume(const std::shared_ptr<const Cas>& cas) {
+    const UpdateReport update = belief->Update(*cas);
+    const Status durable = belief->Acknowledge();
+    if (!durable.ok() && belief_errors++ % 100 == 0) {
+      std::fprintf(stderr, "sherlockd: persisting the belief state: %s\n",
+                   durable.ToString().c_str());
+    }
+    std::lock_guard lock(latest_mu);
+    latest.cas = cas;
+    latest.assignments = update.assignments;
+  }
+};
+
+Daemon::Daemon(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
+  auto d = std::make_unique<Impl>();
+  d->config = config;
+  const Registry& registry = BuiltinRegistry();
+  SHERLOCK_ASSIGN_OR_RETURN(d->continuous_spec, LoadPipelineSpec(PipelinePath(config.pipeline)));
+  SHERLOCK_ASSIGN_OR_RETURN(Pipeline pipeline, Pipeline::Build(registry, d->continuous_spec));
+  d->continuous.emplace(std::move(pipeline));
+  SHERLOCK_ASSIGN_OR_RETURN(RobotDescription robot, LoadRobotDescription(RobotPath(config.robot)));
+  auto kb = kb::KnowledgeBase::Load(&registry, config.knowledge_base);
+  if (!kb.ok()) return kb.status().WithContext("knowledge base");
+  d->kb.emplace(std::move(kb).value());
+  d->planner = std::make_unique<kb::Planner>(registry, *d->kb, robot);
+  d->matcher = std::make_unique<kb::Matcher>(*d->kb);
+
+  BeliefStateOptions belief_options;
+  if (!config.belief_yaml.empty()) {
+    SHERLOCK_ASSIGN_OR_RETURN(
+        belief_options, ParseBeliefStateOptions(YAML::Load(config.belief_yaml), "config: belief"));
+  }
+  if (belief_options.persist_dir.empty()) belief_options.persist_dir = config.persistence_dir;
+  auto belief = BeliefState::Open(belief_options);
+  if (!belief.ok()) return belief.status().WithContext("belief state");
+  d->belief = std::move(belief).value();
+  if (!d->belief->recovery_report().empty()) {
+    std::fprintf(stderr, "sherlockd: restoring the belief state: %s\n",
+                 d->belief->recovery_report().c_str());
+  }
+
+  auto source = MakeSource(config.source);
+  if (!source.ok()) return source.status().WithContext("source");
+  d->source_name = (*source)->Describe();
+  std::string dds_xml;
+  if (!config.dds.config_file.empty()) {
+    SHERLOCK_ASSIGN_OR_RETURN(dds_xml, ReadText(config.dds.config_file, "DDS config file"));
+  }
+
+  Impl* raw = d.get();
+  d->loop = std::make_unique<ContinuousLoop>(
+      std::move(source).value(), *d->continuous, d->loop_executor, config.rate_hz,
+      config.annotator_timeout_ms,
+      [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
+  PerceptionContext context;
+  context.latest = [raw] {
+    std::lock_guard lock(raw->latest_mu);
+    return raw->latest;
+  };
+  context.belief = d->belief.get();
+  context.planner = d->planner.get();
+  context.matcher = d->matcher.get();
+  context.registry = &registry;
+  context.continuous = &d->continuous_spec;
+  context.executor = &d->query_executor;
+  d->handler = std::make_unique<PerceptionHandler>(std::move(context));
+
+  QueryServiceOptions service_options;
+  service_options.domain_id = static_cast<uint32_t>(config.dds.domain);
+  service_options.dds_config_xml = dds_xml;
+  service_options.workers = config.queries.workers;
+  service_options.max_queued = static_cast<size_t>(config.queries.max_queued);
+  service_options.default_deadline_ms = config.queries.default_deadline_ms;
+  SHERLOCK_ASSIGN_OR_RETURN(d->service, QueryService::Create(service_options, d->handler.get()));
+  SHERLOCK_ASSIGN_OR_RETURN(d->health, HealthPublisher::Create(d->service->participant(), [raw] {
+                              const LoopStats l = raw->loop->stats();
+                              HealthReport r;
+                              r.loop_rate_hz = l.achieved_rate_hz;
+                              r.target_rate_hz = l.target_rate_hz;
+                              r.frames_skipped = l.skipped;
+                              r.queue_depth = raw->service->stats().queued;
+                              r.source_state = l.source_state;
+                              r.latest_frame_age_s = l.latest_frame_age_s;
+                              r.median_ms = l.median_ms;
+                              return r;
+                            }));
+  d->loop->Start();
+  return std::unique_ptr<Daemon>(new Daemon(std::move(d)));
+}
+
+Daemon::~Daemon() {
+  impl_->health.reset();
+  impl_->service.reset();  // queries in flight finish; queued ones are answered "cancelled"
+  impl_->loop->Stop();
+  const Status s = impl_->belief->Acknowledge();
+  if (!s.ok()) std::fprintf(stderr, "sherlockd: final persist: %s\n", s.ToString().c_str());
+}
+
+std::string Daemon::Describe() const {
+  char line[512];
+  std::snprintf(
+      line, sizeof(line),
+      "serving on DDS domain %d; source %s; pipeline '%s' at %.1f Hz; %d objects believed",
+      impl_->config.dds.domain, impl_->source_name.c_str(), impl_->continuous->name().c_str(),
+      impl_->config.rate_hz, impl_->belief->Snapshot()->CountConfirmed());
+  return line;
+}
+
+}  // namespace sherlock
