@@ -24,6 +24,7 @@ KnowledgeBase::KnowledgeBase(Ontology ontology) : ontology_(std::move(ontology))
   visual_property_ = PropertyByIri(ontology_, std::string(iri::kSherlock) + "hasVisualProperty");
   found_in_ = PropertyByIri(ontology_, std::string(iri::kSherlock) + "isFoundIn");
   found_on_ = PropertyByIri(ontology_, std::string(iri::kSherlock) + "isFoundOn");
+  specialised_for_ = PropertyByIri(ontology_, std::string(iri::kSherlock) + "specialisedFor");
   for (ClassId c = 0; c < ontology_.class_count(); ++c) {
     const ClassInfo& info = ontology_.Class(c);
     const std::string attribute = info.Annotation(kQueryAttribute);
@@ -75,6 +76,19 @@ std::vector<UsualPlace> KnowledgeBase::UsualPlaces(ClassId cls) const {
     for (const Restriction& r : ontology_.RestrictionsOn(cls, *property)) {
       if (r.filler_class) out.push_back({relation, *r.filler_class, r.declared_on});
     }
+  }
+  return out;
+}
+
+std::vector<VisualFact> KnowledgeBase::SpecialisedFor(const std::string& annotator_name) const {
+  std::vector<VisualFact> out;
+  const auto cls = ontology_.ClassByIri(std::string(iri::kCapabilities) + annotator_name);
+  if (!specialised_for_ || !cls) return out;
+  for (const Restriction& r : ontology_.RestrictionsOn(*cls, *specialised_for_)) {
+    if (!r.filler_class) continue;
+    const ClassInfo& filler = ontology_.Class(*r.filler_class);
+    out.push_back({filler.Annotation(kQueryAttribute), filler.Annotation(kQueryValue),
+                   *r.filler_class, r.declared_on});
   }
   return out;
 }

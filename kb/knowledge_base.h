@@ -59,6 +59,10 @@ class KnowledgeBase {
   /// Where objects of `cls` are usually found (sk:isFoundIn / sk:isFoundOn), own and inherited.
   std::vector<UsualPlace> UsualPlaces(ClassId cls) const;
 
+  /// The visual properties annotator `annotator_name` is specialised for (sk:specialisedFor in
+  /// annotator_knowledge.ttl), e.g. FlatObjects: (shape flat). Empty for general annotators.
+  std::vector<VisualFact> SpecialisedFor(const std::string& annotator_name) const;
+
   /// The appearance class written (attribute value), e.g. (shape cylinder) -> CylinderShape.
   std::optional<ClassId> AppearanceClass(const std::string& attribute,
                                          const std::string& value) const;
@@ -72,6 +76,7 @@ class KnowledgeBase {
   std::optional<PropertyId> visual_property_;
   std::optional<PropertyId> found_in_;
   std::optional<PropertyId> found_on_;
+  std::optional<PropertyId> specialised_for_;
   std::unordered_map<std::string, ClassId> appearance_;  // "attribute:value" -> class
 };
 

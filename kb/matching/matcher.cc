@@ -96,8 +96,9 @@ class MatchRun {
     double confidence = 1.0;
   };
 
-  // Every candidate held against `d`, counting failures only (no texts: the hot path).
-  Result<std::vector<Outcome>> EvaluateAll(const query::Description& d) {
+  // Every candidate held against `d`, counting failures only (no texts: the hot path). With
+  // `stop_at_failure` an object's checks end at its first failure (failed is then 0 or 1).
+  Result<std::vector<Outcome>> EvaluateAll(const query::Description& d, bool stop_at_failure) {
     SHERLOCK_ASSIGN_OR_RETURN(std::optional<ClassId> type, TypeOf(d));
     std::vector<CheckKind> kinds;
     for (const query::Attribute& a : d.attributes) kinds.push_back(KindOf(a.name));
@@ -105,7 +106,7 @@ class MatchRun {
     detail_ = false;
     std::vector<Outcome> out(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
-      auto outcome = EvaluateOne(d, kinds, type, i, nullptr);
+      auto outcome = EvaluateOne(d, kinds, type, i, nullptr, stop_at_failure);
       if (!outcome.ok()) {
         detail_ = saved;
         return outcome.status();
@@ -126,7 +127,7 @@ class MatchRun {
     ObjectMatch match;
     match.id = candidates_[i].id;
     match.index = i;
-    auto outcome = EvaluateOne(d, kinds, type, i, &match.checks);
+    auto outcome = EvaluateOne(d, kinds, type, i, &match.checks, false);
     detail_ = saved;
     if (!outcome.ok()) return outcome.status();
     match.confidence = outcome->confidence;
@@ -136,7 +137,7 @@ class MatchRun {
   // The indices of the candidates matching nested `d`; `the` requires exactly one.
   Result<std::vector<size_t>> Set(const query::Description& d) {
     if (auto it = sets_.find(&d); it != sets_.end()) return it->second;
-    SHERLOCK_ASSIGN_OR_RETURN(std::vector<Outcome> all, EvaluateAll(d));
+    SHERLOCK_ASSIGN_OR_RETURN(std::vector<Outcome> all, EvaluateAll(d, true));
     std::vector<size_t> set;
     for (const Outcome& m : all) {
       if (m.failed == 0) set.push_back(m.index);
@@ -165,7 +166,7 @@ class MatchRun {
 
   Result<Outcome> EvaluateOne(const query::Description& d, const std::vector<CheckKind>& kinds,
                               const std::optional<ClassId>& type, size_t i,
-                              std::vector<AttributeCheck>* checks) {
+                              std::vector<AttributeCheck>* checks, bool stop_at_failure) {
     Outcome outcome;
     outcome.index = i;
     const auto add = [&](AttributeCheck check) {
@@ -174,7 +175,7 @@ class MatchRun {
       if (checks != nullptr) checks->push_back(std::move(check));
     };
     if (type) add(CheckClass("type", d.type, *type, candidates_[i]));
-    for (size_t k = 0; k < d.attributes.size(); ++k) {
+    for (size_t k = 0; k < d.attributes.size() && !(stop_at_failure && outcome.failed); ++k) {
       const query::Attribute& a = d.attributes[k];
       SHERLOCK_ASSIGN_OR_RETURN(AttributeCheck check, Check(a, kinds[k], candidates_[i], i));
       if (a.negated) {
@@ -473,7 +474,7 @@ Matcher::Matcher(const KnowledgeBase& kb, MatchOptions options)
 Result<MatchResult> Matcher::Match(const query::Description& description,
                                    const std::vector<CandidateObject>& candidates) const {
   MatchRun run(*this, candidates);
-  SHERLOCK_ASSIGN_OR_RETURN(auto all, run.EvaluateAll(description));
+  SHERLOCK_ASSIGN_OR_RETURN(auto all, run.EvaluateAll(description, true));
   std::vector<size_t> matched;
   for (const auto& outcome : all) {
     if (outcome.failed == 0) matched.push_back(outcome.index);
@@ -491,6 +492,8 @@ Result<MatchResult> Matcher::Match(const query::Description& description,
     result.matches.push_back(std::move(m));
   }
   if (result.matches.empty()) {
+    // The explanation needs every failure of every object: a second, complete pass.
+    SHERLOCK_ASSIGN_OR_RETURN(all, run.EvaluateAll(description, false));
     std::vector<size_t> order(all.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),

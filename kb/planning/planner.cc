@@ -64,6 +64,9 @@ class PlanBuilder {
   }
 
   Status Description(const query::Description& description, const std::string& context) {
+    for (const query::Attribute& attribute : description.attributes) {
+      if (!attribute.negated) asked_values_.insert({attribute.name, ValueWord(attribute.value)});
+    }
     if (!IsGenericType(description.type)) {
       SHERLOCK_RETURN_IF_ERROR(ExpandClass(description.type, "the object type", context));
     }
@@ -178,6 +181,7 @@ class PlanBuilder {
         facts[{f.attribute, f.value}].push_back(o.Class(c).local_name);
       }
     }
+    for (const auto& [fact, classes] : facts) asked_values_.insert(fact);
     for (const auto& [fact, classes] : facts) {
       const std::string reason = "visual property (" + fact.first + " " + fact.second + ") of " +
                                  Join(classes) + ", from " + asked + context;
@@ -206,6 +210,19 @@ class PlanBuilder {
       }
     }
     return Fit::kNo;
+  }
+
+  // 0: general, or specialised for something the query asks; 1: specialised for something
+  // else (FlatObjects when nobody asks for flat things).
+  int Specialisation(const AnnotatorDescriptor& d) const {
+    const auto specialities = p_.kb_.SpecialisedFor(d.name);
+    if (specialities.empty()) return 0;
+    for (const VisualFact& f : specialities) {
+      for (const auto& [attribute, value] : asked_values_) {
+        if (attribute == f.attribute && p_.kb_.ValueSatisfies(attribute, f.value, value)) return 0;
+      }
+    }
+    return 1;
   }
 
   // Soft needs that cannot be met become notes.
@@ -262,6 +279,9 @@ class PlanBuilder {
     std::stable_sort(producers.begin(), producers.end(),
                      [&](const AnnotatorDescriptor* a, const AnnotatorDescriptor* b) {
                        if (runnable(a) != runnable(b)) return runnable(a);
+                       if (Specialisation(*a) != Specialisation(*b)) {
+                         return Specialisation(*a) < Specialisation(*b);
+                       }
                        if (a->cost_ms != b->cost_ms) return a->cost_ms < b->cost_ms;
                        return a->name < b->name;
                      });
@@ -327,6 +347,7 @@ class PlanBuilder {
     std::stable_sort(generators.begin(), generators.end(), [&](auto* a, auto* b) {
       const bool ra = CheckCapabilities(*a, "").ok(), rb = CheckCapabilities(*b, "").ok();
       if (ra != rb) return ra;
+      if (Specialisation(*a) != Specialisation(*b)) return Specialisation(*a) < Specialisation(*b);
       return a->cost_ms < b->cost_ms;
     });
     return Add(*generators.front(), "object hypotheses for the annotators that describe them");
@@ -411,6 +432,7 @@ class PlanBuilder {
   std::vector<Entry> order_;
   std::vector<std::string> chain_;  // annotators being added, for cycle detection
   std::vector<ClassId> asked_classes_;
+  std::set<std::pair<std::string, std::string>> asked_values_;  // (attribute, value) wanted
   Plan plan_;
 };
 

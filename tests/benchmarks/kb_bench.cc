@@ -5,7 +5,9 @@
 //   planning a query                                 < 1 ms    (baseline: parsing it)
 //   parse plus match of a detect against 1,000 objects < 100 us (baseline: a hand-written loop
 //                                                               comparing colour words)
-// After the run the median of each and the ratios are printed. Seeded randomness only.
+// After the run the median CPU time of each and the ratios are printed (CPU time, because the
+// build machine is shared and wall time there includes waiting for a core). Seeded randomness
+// only.
 
 #include <benchmark/benchmark.h>
 
@@ -244,11 +246,11 @@ int main(int argc, char** argv) {
                         const char* unit, double scale) {
     const double t = reporter.Median(name), b = reporter.Median(baseline);
     if (t == 0) return;
-    std::printf("%-38s %10.3f %s (target < %g %s: %s), %.2fx the baseline %s\n", what, t / scale,
+    std::printf("%-38s %10.3f %s (target < %g %s: %s), %.3gx the baseline %s\n", what, t / scale,
                 unit, target_ns / scale, unit, t < target_ns ? "met" : "MISSED",
                 b > 0 ? t / b : 0.0, baseline);
   };
-  std::printf("\nmedians:\n");
+  std::printf("\nmedian CPU times:\n");
   line("load 10,000 classes", "BM_Load10kClasses", "BM_Baseline_RaptorParse10kClasses", 1e9, "ms",
        1e6);
   line("subsumption check", "BM_SubsumptionCheck", "BM_Baseline_SubsumptionByWalkingUp", 100, "ns",

@@ -156,6 +156,7 @@ TEST(PlannerTest, KnownContainerRestrictsTheGenerators) {
   VectorBelievedObjects beliefs({rack, plate});
   auto tubes = PlanFor("(detect (a centrifuge-tube))", "pr2.yaml", {"empty", {}}, &beliefs);
   ASSERT_TRUE(tubes.ok()) << tubes.status();
+  ASSERT_LT(IndexOf(*tubes, "OrganizedClusters"), tubes->steps.size()) << tubes->Format();
   const PlannedStep& clusters = tubes->steps[IndexOf(*tubes, "OrganizedClusters")];
   ASSERT_EQ(clusters.regions.size(), 1u);
   EXPECT_EQ(clusters.regions[0].object_id, "rack-1");
@@ -164,12 +165,15 @@ TEST(PlannerTest, KnownContainerRestrictsTheGenerators) {
   // The same mechanism for cutlery on plates; nothing for objects without such knowledge.
   auto spoons = PlanFor("(detect (a spoon))", "pr2.yaml", {"empty", {}}, &beliefs);
   ASSERT_TRUE(spoons.ok()) << spoons.status();
-  const auto& spoon_regions = spoons->steps[IndexOf(*spoons, "OrganizedClusters")].regions;
+  // Spoons are flat: the image-space generator is planned, and it is the one restricted.
+  ASSERT_LT(IndexOf(*spoons, "FlatObjects"), spoons->steps.size()) << spoons->Format();
+  const auto& spoon_regions = spoons->steps[IndexOf(*spoons, "FlatObjects")].regions;
   ASSERT_EQ(spoon_regions.size(), 1u);
   EXPECT_EQ(spoon_regions[0].object_id, "plate-1");
   EXPECT_EQ(spoon_regions[0].because, "Cutlery isFoundOn Plate");
   auto cups = PlanFor("(detect (a cup))", "pr2.yaml", {"empty", {}}, &beliefs);
   ASSERT_TRUE(cups.ok());
+  ASSERT_LT(IndexOf(*cups, "OrganizedClusters"), cups->steps.size()) << cups->Format();
   EXPECT_TRUE(cups->steps[IndexOf(*cups, "OrganizedClusters")].regions.empty());
 }
 
@@ -204,6 +208,22 @@ TEST(PlannerTest, CycleIsRefused) {
   auto plan = planner.PlanQuery(*q, {"empty", {}});
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.status().message(), "the prerequisites form a cycle: CycleB -> CycleA -> CycleB");
+}
+
+// FlatObjects (image-space segmentation) is specialised for flat things: it is planned for
+// cutlery and (shape flat), and general 3D clusters for everything else.
+TEST(PlannerTest, SpecialisedGeneratorOnlyForItsSpeciality) {
+  auto flat = PlanFor("(detect (an object (shape flat)))");
+  ASSERT_TRUE(flat.ok()) << flat.status();
+  EXPECT_THAT(flat->AnnotatorNames(), ::testing::Contains("FlatObjects"));
+  EXPECT_THAT(flat->AnnotatorNames(), ::testing::Not(::testing::Contains("OrganizedClusters")));
+  auto knife = PlanFor("(detect (a knife))");
+  ASSERT_TRUE(knife.ok()) << knife.status();
+  EXPECT_THAT(knife->AnnotatorNames(), ::testing::Contains("FlatObjects"));
+  auto round = PlanFor("(detect (an object (shape round)))");
+  ASSERT_TRUE(round.ok()) << round.status();
+  EXPECT_THAT(round->AnnotatorNames(), ::testing::Contains("OrganizedClusters"));
+  EXPECT_THAT(round->AnnotatorNames(), ::testing::Not(::testing::Contains("FlatObjects")));
 }
 
 TEST(PlannerTest, InspectKeywords) {
