@@ -148,7 +148,9 @@ TEST(BeliefStore, ADamagedSnapshotIsAnErrorNotACrash) {
   auto state = BeliefState::Open(Persisted(dir, 7));
   if (!state.ok()) _exit(2);
   for (int i = 0;; ++i) {
-    const double x = 10.0 * child_index + 0.5 * i;  // 0.5 m apart: always a new object
+    // 0.5 m apart, and each child far beyond where any earlier child could have got to (a fast
+    // machine writes hundreds of objects in the 50 ms before the kill): always a new object.
+    const double x = 10000.0 * child_index + 0.5 * i;
     UpdateReport report = (*state)->Integrate({At(x)}, FarView(i));
     if (report.created != 1 || !(*state)->Acknowledge().ok()) _exit(3);
     char record[32] = {};
