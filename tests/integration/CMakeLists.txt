@@ -2,3 +2,6 @@
 sherlock_test(daemon_test SOURCES daemon_process.cc daemon_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
 add_dependencies(daemon_test sherlockd sherlock)
+sherlock_test(analyze_test SOURCES daemon_process.cc analyze_test.cc
+              LIBS nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(analyze_test sherlock sherlock-analyze)
