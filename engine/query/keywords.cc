@@ -87,4 +87,15 @@ std::optional<TaskCommand> TaskCommandFromName(std::string_view name) {
   return Lookup(kCommands, name);
 }
 
+bool IsGenericType(std::string_view type) {
+  return type.empty() || type == "object" || type == "object-part" || type == "scene" ||
+         type == "location";
+}
+
+std::string WordOf(const Value& value) {
+  if (value.Is<Symbol>()) return value.As<Symbol>().name;
+  if (value.Is<String>()) return value.As<String>().text;
+  return {};
+}
+
 }  // namespace sherlock::query

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "engine/query/ast.h"
@@ -43,5 +44,13 @@ inline constexpr std::string_view kQueryIdWord = "query-id";
 /// The attribute a relation written directly in a description constrains: (on X) is
 /// (location on X).
 inline constexpr std::string_view kLocationAttribute = "location";
+
+/// True for the description types that name no class: object, object-part, scene, location (and
+/// the empty type).
+bool IsGenericType(std::string_view type);
+
+/// The word a value stands for: a symbol's name or a string's text; empty for any other value.
+/// (color red) and (color 'red') ask for the same word.
+std::string WordOf(const Value& value);
 
 }  // namespace sherlock::query

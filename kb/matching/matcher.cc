@@ -5,23 +5,13 @@
 #include <cstdio>
 #include <map>
 
+#include "engine/query/keywords.h"
 #include "engine/query/printer.h"
 #include "engine/query/units.h"
 #include "kb/matching/spatial_relations.h"
 
 namespace sherlock::kb {
 namespace {
-
-std::string Word(const query::Value& value) {
-  if (value.Is<query::Symbol>()) return value.As<query::Symbol>().name;
-  if (value.Is<query::String>()) return value.As<query::String>().text;
-  return {};
-}
-
-bool IsGenericType(const std::string& type) {
-  return type.empty() || type == "object" || type == "object-part" || type == "scene" ||
-         type == "location";
-}
 
 bool IsQuantity(const std::string& attribute) {
   return attribute == "width" || attribute == "height" || attribute == "depth" ||
@@ -159,7 +149,7 @@ class MatchRun {
 
  private:
   Result<std::optional<ClassId>> TypeOf(const query::Description& d) {
-    if (IsGenericType(d.type)) return std::optional<ClassId>();
+    if (query::IsGenericType(d.type)) return std::optional<ClassId>();
     SHERLOCK_ASSIGN_OR_RETURN(ClassId type, AskedClass(d.type));
     return std::optional<ClassId>(type);
   }
@@ -259,7 +249,7 @@ class MatchRun {
                                size_t self) {
     switch (kind) {
       case CheckKind::kClass: {
-        const std::string word = Word(a.value);
+        const std::string word = query::WordOf(a.value);
         if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a class name");
         SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
         return CheckClass(a.name, word, asked, c);
@@ -284,7 +274,7 @@ class MatchRun {
 
   // color, shape, size, logo, ...: the best annotated value, or any with at least min_share.
   Result<AttributeCheck> CheckSymbol(const query::Attribute& a, const CandidateObject& c) {
-    const std::string asked = Word(a.value);
+    const std::string asked = query::WordOf(a.value);
     if (asked.empty()) return InvalidArgument(query::Print(a) + ": expected a word");
     const auto it = c.symbols.find(a.name);
     if (it == c.symbols.end() || it->second.empty()) {
@@ -360,17 +350,17 @@ class MatchRun {
       return Make(a.name, c.region_category == want, want, c.region_category);
     }
     if (!v.Is<query::Relation>()) {
-      const std::string want = Word(v);
+      const std::string want = query::WordOf(v);
       if (want.empty()) return InvalidArgument(query::Print(a) + ": expected a region or relation");
       return Make(a.name, c.region == want || c.region_category == want, want, region);
     }
     const auto& relation = v.As<query::Relation>();
     const query::Value& target = *relation.target;
     const std::string& wanted = Printed(v);
-    if (target.Is<query::Category>() || !Word(target).empty()) {
+    if (target.Is<query::Category>() || !query::WordOf(target).empty()) {
       // A region of the semantic map, by name or category.
       const std::string want =
-          target.Is<query::Category>() ? target.As<query::Category>().name : Word(target);
+          target.Is<query::Category>() ? target.As<query::Category>().name : query::WordOf(target);
       return Make(a.name, c.region == want || c.region_category == want, wanted, region);
     }
     std::vector<size_t> references;
@@ -428,13 +418,13 @@ class MatchRun {
       });
       return Make(a.name, part, Printed(*d), had);
     }
-    const std::string word = Word(a.value);
+    const std::string word = query::WordOf(a.value);
     return Make(a.name, !word.empty() && c.part_of == word, word, had);
   }
 
   // (obj-part handle): some candidate that is part of this one is of the named class.
   Result<AttributeCheck> CheckObjPart(const query::Attribute& a, const CandidateObject& c) {
-    const std::string word = Word(a.value);
+    const std::string word = query::WordOf(a.value);
     if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a part's class");
     SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
     for (const CandidateObject& other : candidates_) {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "engine/cas/views.h"
+#include "engine/query/keywords.h"
 #include "engine/query/printer.h"
 #include "kb/planning/attribute_bindings.h"
 
@@ -27,17 +28,6 @@ std::string Join(const std::vector<std::string>& items, const char* separator = 
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
   return out;
-}
-
-std::string ValueWord(const query::Value& value) {
-  if (value.Is<query::Symbol>()) return value.As<query::Symbol>().name;
-  if (value.Is<query::String>()) return value.As<query::String>().text;
-  return {};
-}
-
-bool IsGenericType(const std::string& type) {
-  return type.empty() || type == "object" || type == "object-part" || type == "scene" ||
-         type == "location";
 }
 
 }  // namespace
@@ -65,9 +55,10 @@ class PlanBuilder {
 
   Status Description(const query::Description& description, const std::string& context) {
     for (const query::Attribute& attribute : description.attributes) {
-      if (!attribute.negated) asked_values_.insert({attribute.name, ValueWord(attribute.value)});
+      if (!attribute.negated)
+        asked_values_.insert({attribute.name, query::WordOf(attribute.value)});
     }
-    if (!IsGenericType(description.type)) {
+    if (!query::IsGenericType(description.type)) {
       SHERLOCK_RETURN_IF_ERROR(ExpandClass(description.type, "the object type", context));
     }
     for (const query::Attribute& attribute : description.attributes) {
@@ -125,7 +116,7 @@ class PlanBuilder {
     }
     switch (binding->kind) {
       case AttributeBinding::Kind::kClass: {
-        const std::string word = ValueWord(attribute.value);
+        const std::string word = query::WordOf(attribute.value);
         if (word.empty()) {
           return InvalidArgument(printed + ": " + attribute.name + " takes a class name");
         }
@@ -134,8 +125,8 @@ class PlanBuilder {
       case AttributeBinding::Kind::kRelation:
         return Relation(attribute, *binding, reason);
       case AttributeBinding::Kind::kPerceived:
-        return Serve({binding->annotation_type, false, attribute.name, ValueWord(attribute.value),
-                      reason, true});
+        return Serve({binding->annotation_type, false, attribute.name,
+                      query::WordOf(attribute.value), reason, true});
     }
     return Status::Ok();
   }
