@@ -60,10 +60,19 @@ LoopStats ContinuousLoop::stats() const {
   if (latest_ != nullptr) {
     s.latest_frame_age_s = static_cast<double>(NowNs() - latest_->frame().stamp_ns) * 1e-9;
   }
+  // Starts over the last 3 s: (n - 1) intervals between the first and the newest start, or up to
+  // now when the loop has stalled for more than two periods (so a stuck loop reads as slow).
   const auto now = Clock::now();
-  size_t in_window = 0;
-  for (const auto& t : recent_starts_) in_window += (now - t < std::chrono::seconds(3)) ? 1 : 0;
-  s.achieved_rate_hz = static_cast<double>(in_window) / 3.0;
+  std::vector<Clock::time_point> window;
+  for (const auto& t : recent_starts_) {
+    if (now - t < std::chrono::seconds(3)) window.push_back(t);
+  }
+  if (window.size() >= 2) {
+    const std::chrono::duration<double> period(1.0 / rate_hz_);
+    const auto end = (now - window.back() > 2 * period) ? now : window.back();
+    const double span_s = std::chrono::duration<double>(end - window.front()).count();
+    s.achieved_rate_hz = span_s > 0 ? static_cast<double>(window.size() - 1) / span_s : 0.0;
+  }
   return s;
 }
 

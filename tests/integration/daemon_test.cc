@@ -77,16 +77,22 @@ TEST(DaemonTest, MalformedQueryGetsLineAndColumnAndTheDaemonKeepsServing) {
 }
 
 TEST(DaemonTest, HealthShowsTheLoopAtItsRate) {
+  // 2 Hz: a rate the sanitizer builds hold too, with the other tests running beside this one.
   const int domain = TestDomain();
-  ChildProcess daemon({BinaryPath("sherlockd"), "--config", WriteConfig(kLightConfig), "--domain",
+  const std::string config =
+      "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
+      "pipeline: preprocessing\n"
+      "rate_hz: 2\n";
+  ChildProcess daemon({BinaryPath("sherlockd"), "--config", WriteConfig(config), "--domain",
                        std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
   std::this_thread::sleep_for(4500ms);  // the rate is measured over the last 3 s
   auto h = c->ReadHealth(5s);
   ASSERT_TRUE(h.ok()) << h.error().message;
-  EXPECT_EQ(h.value().target_rate_hz, 10.0);
-  EXPECT_GE(h.value().loop_rate_hz, 9.5);
+  EXPECT_EQ(h.value().target_rate_hz, 2.0);
+  EXPECT_GE(h.value().loop_rate_hz, 0.95 * 2.0);
+  EXPECT_LE(h.value().loop_rate_hz, 1.05 * 2.0);
   EXPECT_EQ(h.value().source_state, "running");
   EXPECT_LT(h.value().latest_frame_age_s, 1.0);
   bool has_normals = false;

@@ -190,7 +190,8 @@ TEST(MatcherTest, PaperEmptyContainerOfAtLeastTwoLitres) {
 TEST(MatcherTest, PaperPoseOfTheKnobOnTheOven) {
   auto r = MatchQuery("(detect (the knob (part-of #oven-01)))");
   ASSERT_THAT(Ids(r), ElementsAre("knob-1"));
-  const auto& knob = Kitchen()[r->matches[0].index];
+  const auto kitchen = Kitchen();
+  const auto& knob = kitchen[r->matches[0].index];
   ASSERT_TRUE(knob.X_WO.has_value());
   EXPECT_TRUE(knob.X_WO->translation().isApprox(Eigen::Vector3d(1.68, 0.1, 0.8)));
 }
