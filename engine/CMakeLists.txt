@@ -4,7 +4,7 @@
 #   sherlock::query  the query language (no PCL, no OpenCV: the CLI links it)
 #   sherlock::engine everything else in this folder
 
-sherlock_library(base SOURCES base/status.cc)
+sherlock_library(base SOURCES base/status.cc base/text_file.cc)
 target_include_directories(sherlock_base PUBLIC ${PROJECT_SOURCE_DIR})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/query/CMakeLists.txt)

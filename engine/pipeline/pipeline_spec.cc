@@ -2,8 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
+#include "engine/base/text_file.h"
 
 namespace sherlock {
 namespace {
@@ -97,11 +96,8 @@ Result<PipelineSpec> ParsePipelineSpec(const std::string& yaml_text, const std::
 }
 
 Result<PipelineSpec> LoadPipelineSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return NotFound("cannot open pipeline file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParsePipelineSpec(text.str(), path);
+  SHERLOCK_ASSIGN_OR_RETURN(std::string text, ReadTextFile(path, "pipeline file"));
+  return ParsePipelineSpec(text, path);
 }
 
 }  // namespace sherlock

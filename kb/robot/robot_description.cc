@@ -2,8 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
+#include "engine/base/text_file.h"
 
 namespace sherlock {
 
@@ -41,11 +40,8 @@ Result<RobotDescription> ParseRobotDescription(const std::string& yaml_text,
 }
 
 Result<RobotDescription> LoadRobotDescription(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return NotFound("cannot open robot description '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseRobotDescription(text.str(), path);
+  SHERLOCK_ASSIGN_OR_RETURN(std::string text, ReadTextFile(path, "robot description"));
+  return ParseRobotDescription(text, path);
 }
 
 }  // namespace sherlock

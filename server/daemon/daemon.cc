@@ -3,11 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 
 #include "annotators/register.h"
+#include "engine/base/text_file.h"
 #include "kb/knowledge_base.h"
 #include "kb/robot/robot_description.h"
 #include "server/common/paths.h"
@@ -19,14 +18,6 @@
 
 namespace sherlock {
 namespace {
-
-Result<std::string> ReadText(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) return NotFound("cannot open " + what + " '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string RobotPath(const std::string& name) {
   if (name.find('/') != std::string::npos) return name;
@@ -104,7 +95,7 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   d->source_name = (*source)->Describe();
   std::string dds_xml;
   if (!config.dds.config_file.empty()) {
-    SHERLOCK_ASSIGN_OR_RETURN(dds_xml, ReadText(config.dds.config_file, "DDS config file"));
+    SHERLOCK_ASSIGN_OR_RETURN(dds_xml, ReadTextFile(config.dds.config_file, "DDS config file"));
   }
 
   Impl* raw = d.get();

@@ -2,9 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <set>
 #include <sstream>
+
+#include "engine/base/text_file.h"
 
 namespace sherlock {
 namespace {
@@ -156,11 +157,8 @@ Result<DaemonConfig> ParseDaemonConfig(const std::string& yaml_text, const std::
 }
 
 Result<DaemonConfig> LoadDaemonConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return NotFound("cannot open config file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseDaemonConfig(text.str(), path);
+  SHERLOCK_ASSIGN_OR_RETURN(std::string text, ReadTextFile(path, "config file"));
+  return ParseDaemonConfig(text, path);
 }
 
 }  // namespace sherlock
