@@ -5,11 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/base/status.h"
+
 namespace sherlock::cli {
 namespace {
 
-constexpr int kDeadlineExceeded = 6;  // sherlock::StatusCode
-constexpr int kUnavailable = 9;
+constexpr int kDeadlineExceeded = static_cast<int>(StatusCode::kDeadlineExceeded);
+constexpr int kUnavailable = static_cast<int>(StatusCode::kUnavailable);
 
 std::string Fixed(double v, int digits) {
   std::ostringstream os;

@@ -21,9 +21,9 @@ namespace sherlock::client {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kDeadlineExceeded = 6;  // sherlock::StatusCode::kDeadlineExceeded
-constexpr int kInvalidArgument = 1;
-constexpr int kUnavailable = 9;
+constexpr int kDeadlineExceeded = static_cast<int>(StatusCode::kDeadlineExceeded);
+constexpr int kInvalidArgument = static_cast<int>(StatusCode::kInvalidArgument);
+constexpr int kUnavailable = static_cast<int>(StatusCode::kUnavailable);
 
 std::string MakeClientId() {
   static std::atomic<int> counter{0};

@@ -41,7 +41,8 @@ Expected<Health> Client::ReadHealth(std::chrono::milliseconds timeout) {
     const auto left = give_up - std::chrono::steady_clock::now();
     if (left <= std::chrono::steady_clock::duration::zero()) {
       return Error{
-          6, "no health report from sherlockd within " + std::to_string(timeout.count()) + " ms"};
+          static_cast<int>(StatusCode::kDeadlineExceeded),
+          "no health report from sherlockd within " + std::to_string(timeout.count()) + " ms"};
     }
     dds_waitset_wait(waitset.get(), nullptr, 0,
                      std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
