@@ -1,6 +1,8 @@
 #include "annotators/register.h"
 
 #include "annotators/annotation/color_annotator.h"
+#include "annotators/annotation/color_prototype_annotator.h"
+#include "annotators/annotation/footprint_shape_annotator.h"
 #include "annotators/annotation/geometry_annotator.h"
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
@@ -23,8 +25,10 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<RegionFilterAnnotator>();
   registry.Register<FlatObjectsAnnotator>();
   registry.Register<ColorAnnotator>();
+  registry.Register<ColorPrototypeAnnotator>();
   registry.Register<GeometryAnnotator>();
   registry.Register<ShapeAnnotator>();
+  registry.Register<FootprintShapeAnnotator>();
   registry.Register<LocationAnnotator>();
   registry.Register<BlurScoreAnnotator>();
   registry.Register<CameraMotionAnnotator>();
