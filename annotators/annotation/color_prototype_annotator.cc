@@ -79,7 +79,7 @@ const AnnotatorDescriptor& ColorPrototypeAnnotator::Descriptor() {
                       "weight of the lightness difference against the chroma axes"},
                      {"temperature", ParameterType::kDouble, 10.0,
                       "softmax temperature of the shares, L*a*b* units"}},
-      .cost_ms = 0.3,
+      .cost_ms = 0.6,  // above Color's: the planner picks the histogram expert first
   };
   return d;
 }

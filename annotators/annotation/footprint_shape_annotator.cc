@@ -33,7 +33,7 @@ const AnnotatorDescriptor& FootprintShapeAnnotator::Descriptor() {
                       "objects lower than this share of their larger footprint side are flat"},
                      {"round_below", ParameterType::kDouble, 0.89,
                       "hull / rectangle area below which the footprint is round"}},
-      .cost_ms = 0.4,
+      .cost_ms = 1.2,  // above Shape's: the planner picks the RANSAC expert first
   };
   return d;
 }
