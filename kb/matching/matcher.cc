@@ -74,6 +74,23 @@ CheckKind KindOf(const std::string& name) {
   return CheckKind::kSymbol;
 }
 
+// The interval a quantity attribute asks for, in base units.
+struct Bounds {
+  double low = -INFINITY, high = INFINITY;
+  bool low_open = false, high_open = false;
+};
+
+// What one attribute of a description needs for its check, worked out once per Match() so that
+// the per-object loop does no parsing, hashing or copying of the query's values.
+struct PreparedAttribute {
+  CheckKind kind = CheckKind::kSymbol;
+  std::string word;              // the asked word of a symbol or class attribute
+  std::optional<ClassId> asked;  // the asked class of type / class attributes
+  Bounds bounds;                 // quantities
+  // KnowledgeBase::ValueSatisfies for the few distinct values objects are annotated with.
+  std::vector<std::pair<std::string, bool>> satisfies;
+};
+
 // One Match() call: caches class lookups and the objects nested descriptions stand for.
 class MatchRun {
  public:
@@ -90,13 +107,12 @@ class MatchRun {
   // `stop_at_failure` an object's checks end at its first failure (failed is then 0 or 1).
   Result<std::vector<Outcome>> EvaluateAll(const query::Description& d, bool stop_at_failure) {
     SHERLOCK_ASSIGN_OR_RETURN(std::optional<ClassId> type, TypeOf(d));
-    std::vector<CheckKind> kinds;
-    for (const query::Attribute& a : d.attributes) kinds.push_back(KindOf(a.name));
+    SHERLOCK_ASSIGN_OR_RETURN(std::vector<PreparedAttribute> * prepared, Prepare(d));
     const bool saved = detail_;
     detail_ = false;
     std::vector<Outcome> out(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
-      auto outcome = EvaluateOne(d, kinds, type, i, nullptr, stop_at_failure);
+      auto outcome = EvaluateOne(d, *prepared, type, i, nullptr, stop_at_failure);
       if (!outcome.ok()) {
         detail_ = saved;
         return outcome.status();
@@ -110,14 +126,13 @@ class MatchRun {
   // One candidate against `d`, with every check and its texts.
   Result<ObjectMatch> Detailed(const query::Description& d, size_t i) {
     SHERLOCK_ASSIGN_OR_RETURN(std::optional<ClassId> type, TypeOf(d));
-    std::vector<CheckKind> kinds;
-    for (const query::Attribute& a : d.attributes) kinds.push_back(KindOf(a.name));
+    SHERLOCK_ASSIGN_OR_RETURN(std::vector<PreparedAttribute> * prepared, Prepare(d));
     const bool saved = detail_;
     detail_ = true;
     ObjectMatch match;
     match.id = candidates_[i].id;
     match.index = i;
-    auto outcome = EvaluateOne(d, kinds, type, i, &match.checks, false);
+    auto outcome = EvaluateOne(d, *prepared, type, i, &match.checks, false);
     detail_ = saved;
     if (!outcome.ok()) return outcome.status();
     match.confidence = outcome->confidence;
@@ -154,26 +169,58 @@ class MatchRun {
     return std::optional<ClassId>(type);
   }
 
-  Result<Outcome> EvaluateOne(const query::Description& d, const std::vector<CheckKind>& kinds,
+  // The attributes of `d` prepared for checking, once per run.
+  Result<std::vector<PreparedAttribute>*> Prepare(const query::Description& d) {
+    if (auto it = prepared_.find(&d); it != prepared_.end()) return &it->second;
+    std::vector<PreparedAttribute> prepared(d.attributes.size());
+    for (size_t k = 0; k < d.attributes.size(); ++k) {
+      const query::Attribute& a = d.attributes[k];
+      PreparedAttribute& p = prepared[k];
+      p.kind = KindOf(a.name);
+      if (p.kind == CheckKind::kClass || p.kind == CheckKind::kSymbol) {
+        p.word = query::WordOf(a.value);
+        if (p.word.empty()) {
+          return InvalidArgument(query::Print(a) + (p.kind == CheckKind::kClass
+                                                        ? ": expected a class name"
+                                                        : ": expected a word"));
+        }
+      }
+      if (p.kind == CheckKind::kClass) {
+        SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(p.word));
+        p.asked = asked;
+      }
+      if (p.kind == CheckKind::kQuantity) {
+        SHERLOCK_ASSIGN_OR_RETURN(p.bounds, BoundsOf(a));
+      }
+    }
+    return &prepared_.emplace(&d, std::move(prepared)).first->second;
+  }
+
+  Result<Outcome> EvaluateOne(const query::Description& d, std::vector<PreparedAttribute>& prepared,
                               const std::optional<ClassId>& type, size_t i,
                               std::vector<AttributeCheck>* checks, bool stop_at_failure) {
     Outcome outcome;
     outcome.index = i;
-    const auto add = [&](AttributeCheck check) {
+    const auto add = [&](const AttributeCheck& check) {
       outcome.failed += check.passed ? 0 : 1;
       outcome.confidence *= check.confidence;
-      if (checks != nullptr) checks->push_back(std::move(check));
+      if (checks != nullptr) checks->push_back(check);
     };
-    if (type) add(CheckClass("type", d.type, *type, candidates_[i]));
+    // One check filled by every attribute in turn: the hot path moves no strings.
+    AttributeCheck check;
+    if (type) {
+      SHERLOCK_RETURN_IF_ERROR(CheckClass(check, "type", d.type, *type, candidates_[i]));
+      add(check);
+    }
     for (size_t k = 0; k < d.attributes.size() && !(stop_at_failure && outcome.failed); ++k) {
       const query::Attribute& a = d.attributes[k];
-      SHERLOCK_ASSIGN_OR_RETURN(AttributeCheck check, Check(a, kinds[k], candidates_[i], i));
+      SHERLOCK_RETURN_IF_ERROR(Check(check, a, prepared[k], candidates_[i], i));
       if (a.negated) {
         check.passed = !check.passed;
         if (detail_) check.attribute = "not " + check.attribute;
         check.confidence = 1.0;
       }
-      add(std::move(check));
+      add(check);
     }
     return outcome;
   }
@@ -191,31 +238,29 @@ class MatchRun {
     return it->second;
   }
 
-  // A check; its texts are kept only when details are asked for (the hot path only counts).
-  AttributeCheck Make(std::string_view attribute, bool passed, std::string_view wanted,
-                      std::string_view had, double confidence = 1.0) const {
-    AttributeCheck check;
-    check.passed = passed;
-    check.confidence = confidence;
+  // Fills a check; its texts are kept only when details are asked for (the hot path only
+  // counts).
+  Status Make(AttributeCheck& out, std::string_view attribute, bool passed, std::string_view wanted,
+              std::string_view had, double confidence = 1.0) const {
+    out.passed = passed;
+    out.confidence = confidence;
     if (detail_) {
-      check.attribute = attribute;
-      check.wanted = wanted;
-      check.had = had;
+      out.attribute = attribute;
+      out.wanted = wanted;
+      out.had = had;
     }
-    return check;
+    return {};
   }
 
   // KnowledgeBase::ValueSatisfies, remembered per attribute for the few distinct values objects
   // are annotated with.
-  bool Satisfies(const query::Attribute& a, const std::string& asked,
-                 const std::string& annotated) {
-    if (asked == annotated) return true;
-    auto& memo = satisfies_[&a];
-    for (const auto& [value, result] : memo) {
+  bool Satisfies(const query::Attribute& a, PreparedAttribute& p, const std::string& annotated) {
+    if (p.word == annotated) return true;
+    for (const auto& [value, result] : p.satisfies) {
       if (value == annotated) return result;
     }
-    const bool result = kb_.ValueSatisfies(a.name, asked, annotated);
-    memo.emplace_back(annotated, result);
+    const bool result = kb_.ValueSatisfies(a.name, p.word, annotated);
+    p.satisfies.emplace_back(annotated, result);
     return result;
   }
 
@@ -227,76 +272,68 @@ class MatchRun {
     return it->second;
   }
 
-  // The class of an object by its class name, cached; nullopt when unknown to the ontology.
+  // The class of an object by its class name, cached. A belief state holds few distinct class
+  // names: a short list compared by content beats hashing every object's name.
   std::optional<ClassId> ObjectClass(const std::string& name) {
     if (name.empty()) return std::nullopt;
-    auto [it, inserted] = classes_.try_emplace(name);
-    if (inserted) {
-      auto cls = kb_.FindClass(name);
-      if (cls.ok()) it->second = *cls;
+    for (const auto& [known, cls] : classes_) {
+      if (known == name) return cls;
     }
-    return it->second;
+    auto cls = kb_.FindClass(name);
+    classes_.emplace_back(name, cls.ok() ? std::optional<ClassId>(*cls) : std::nullopt);
+    return classes_.back().second;
   }
 
-  AttributeCheck CheckClass(const std::string& attribute, const std::string& wanted, ClassId asked,
-                            const CandidateObject& c) {
+  Status CheckClass(AttributeCheck& out, const std::string& attribute, const std::string& wanted,
+                    ClassId asked, const CandidateObject& c) {
     const auto cls = ObjectClass(c.class_name);
-    return Make(attribute, cls && kb_.IsSubClassOf(*cls, asked), wanted,
-                c.class_name.empty() ? "no class" : c.class_name, c.class_confidence);
+    return Make(out, attribute, cls && kb_.IsSubClassOf(*cls, asked), wanted,
+                c.class_name.empty() ? std::string_view("no class") : c.class_name,
+                c.class_confidence);
   }
 
-  Result<AttributeCheck> Check(const query::Attribute& a, CheckKind kind, const CandidateObject& c,
-                               size_t self) {
-    switch (kind) {
-      case CheckKind::kClass: {
-        const std::string word = query::WordOf(a.value);
-        if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a class name");
-        SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
-        return CheckClass(a.name, word, asked, c);
-      }
+  Status Check(AttributeCheck& out, const query::Attribute& a, PreparedAttribute& p,
+               const CandidateObject& c, size_t self) {
+    switch (p.kind) {
+      case CheckKind::kClass:
+        return CheckClass(out, a.name, p.word, *p.asked, c);
       case CheckKind::kQuantity:
-        return CheckQuantity(a, c);
+        return CheckQuantity(out, a, p.bounds, c);
       case CheckKind::kLocation:
-        return CheckLocation(a, c, self);
+        return CheckLocation(out, a, c, self);
       case CheckKind::kContains:
-        return CheckContains(a, c);
+        return CheckContains(out, a, c);
       case CheckKind::kPartOf:
-        return CheckPartOf(a, c, self);
+        return CheckPartOf(out, a, c, self);
       case CheckKind::kObjPart:
-        return CheckObjPart(a, c);
+        return CheckObjPart(out, a, c);
       case CheckKind::kPose:
-        return Make(a.name, c.X_WO.has_value(), "a pose", c.X_WO ? "a pose" : "no pose");
+        return Make(out, a.name, c.X_WO.has_value(), "a pose", c.X_WO ? "a pose" : "no pose");
       case CheckKind::kSymbol:
         break;
     }
-    return CheckSymbol(a, c);
+    return CheckSymbol(out, a, p, c);
   }
 
   // color, shape, size, logo, ...: the best annotated value, or any with at least min_share.
-  Result<AttributeCheck> CheckSymbol(const query::Attribute& a, const CandidateObject& c) {
-    const std::string asked = query::WordOf(a.value);
-    if (asked.empty()) return InvalidArgument(query::Print(a) + ": expected a word");
+  Status CheckSymbol(AttributeCheck& out, const query::Attribute& a, PreparedAttribute& p,
+                     const CandidateObject& c) {
+    const std::string& asked = p.word;
     const auto it = c.symbols.find(a.name);
     if (it == c.symbols.end() || it->second.empty()) {
-      return Make(a.name, false, asked, "nothing annotated");
+      return Make(out, a.name, false, asked, "nothing annotated");
     }
     for (size_t k = 0; k < it->second.size(); ++k) {
       const ScoredValue& v = it->second[k];
-      if ((k == 0 || v.confidence >= o_.min_share) && Satisfies(a, asked, v.value)) {
-        return Make(a.name, true, asked, v.value, v.confidence);
+      if ((k == 0 || v.confidence >= o_.min_share) && Satisfies(a, p, v.value)) {
+        return Make(out, a.name, true, asked, v.value, v.confidence);
       }
     }
-    return Make(a.name, false, asked, it->second.front().value, it->second.front().confidence);
+    return Make(out, a.name, false, asked, it->second.front().value, it->second.front().confidence);
   }
 
-  struct Bounds {
-    double low = -INFINITY, high = INFINITY;
-    bool low_open = false, high_open = false;
-  };
-
-  // The interval a quantity attribute asks for, in base units; worked out once per attribute.
+  // The interval a quantity attribute asks for, in base units.
   Result<Bounds> BoundsOf(const query::Attribute& a) {
-    if (auto it = bounds_.find(&a); it != bounds_.end()) return it->second;
     const query::Dimension dimension = DimensionOfQuantity(a.name);
     const auto in_base = [&](const query::Number& n) -> Result<double> {
       if (query::DimensionOf(n) != dimension && !n.unit.empty()) {
@@ -323,36 +360,36 @@ class MatchRun {
     } else {
       return InvalidArgument(query::Print(a) + ": expected a number, a comparison or a range");
     }
-    bounds_.emplace(&a, b);
     return b;
   }
 
-  Result<AttributeCheck> CheckQuantity(const query::Attribute& a, const CandidateObject& c) {
-    SHERLOCK_ASSIGN_OR_RETURN(const Bounds b, BoundsOf(a));
+  Status CheckQuantity(AttributeCheck& out, const query::Attribute& a, const Bounds& b,
+                       const CandidateObject& c) {
     const double low = b.low, high = b.high;
     const bool low_open = b.low_open, high_open = b.high_open;
     const query::Dimension dimension = DimensionOfQuantity(a.name);
     const auto it = c.quantities.find(a.name);
-    if (it == c.quantities.end()) return Make(a.name, false, Printed(a.value), "unknown");
+    const std::string_view wanted = detail_ ? std::string_view(Printed(a.value)) : "";
+    if (it == c.quantities.end()) return Make(out, a.name, false, wanted, "unknown");
     const double v = it->second;
     const bool passed = (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
-    return Make(a.name, passed, Printed(a.value),
+    return Make(out, a.name, passed, wanted,
                 detail_ ? FormatNumber(v) + (dimension == query::Dimension::kVolume ? " m^3" : " m")
                         : std::string());
   }
 
-  Result<AttributeCheck> CheckLocation(const query::Attribute& a, const CandidateObject& c,
-                                       size_t self) {
+  Status CheckLocation(AttributeCheck& out, const query::Attribute& a, const CandidateObject& c,
+                       size_t self) {
     const query::Value& v = a.value;
-    const std::string region = c.region.empty() ? "no region" : c.region;
+    const std::string_view region = c.region.empty() ? std::string_view("no region") : c.region;
     if (v.Is<query::Category>()) {
       const std::string& want = v.As<query::Category>().name;
-      return Make(a.name, c.region_category == want, want, c.region_category);
+      return Make(out, a.name, c.region_category == want, want, c.region_category);
     }
     if (!v.Is<query::Relation>()) {
       const std::string want = query::WordOf(v);
       if (want.empty()) return InvalidArgument(query::Print(a) + ": expected a region or relation");
-      return Make(a.name, c.region == want || c.region_category == want, want, region);
+      return Make(out, a.name, c.region == want || c.region_category == want, want, region);
     }
     const auto& relation = v.As<query::Relation>();
     const query::Value& target = *relation.target;
@@ -361,7 +398,7 @@ class MatchRun {
       // A region of the semantic map, by name or category.
       const std::string want =
           target.Is<query::Category>() ? target.As<query::Category>().name : query::WordOf(target);
-      return Make(a.name, c.region == want || c.region_category == want, wanted, region);
+      return Make(out, a.name, c.region == want || c.region_category == want, wanted, region);
     }
     std::vector<size_t> references;
     if (target.Is<query::ObjectId>()) {
@@ -374,17 +411,17 @@ class MatchRun {
     for (size_t r : references) {
       if (r != self && HoldsSpatially(relation.kind, c, candidates_[r], o_.viewer_W, o_.near_m,
                                       o_.on_tolerance_m)) {
-        return Make(a.name, true, wanted, "#" + candidates_[r].id);
+        return Make(out, a.name, true, wanted, "#" + candidates_[r].id);
       }
     }
-    return Make(a.name, false, wanted,
+    return Make(out, a.name, false, wanted,
                 references.empty() ? "no such reference object" : "elsewhere");
   }
 
-  Result<AttributeCheck> CheckContains(const query::Attribute& a, const CandidateObject& c) {
+  Status CheckContains(AttributeCheck& out, const query::Attribute& a, const CandidateObject& c) {
     const std::string had =
         c.contains.empty() ? "nothing" : std::to_string(c.contains.size()) + " objects";
-    if (a.value.Is<query::Nothing>()) return Make(a.name, c.contains.empty(), "nothing", had);
+    if (a.value.Is<query::Nothing>()) return Make(out, a.name, c.contains.empty(), "nothing", had);
     std::vector<const query::Description*> wanted;
     if (const query::Description* d = a.value.description()) wanted.push_back(d);
     if (a.value.Is<query::List>()) {
@@ -399,31 +436,31 @@ class MatchRun {
         return std::find(c.contains.begin(), c.contains.end(), candidates_[i].id) !=
                c.contains.end();
       });
-      if (!inside) return Make(a.name, false, Printed(*d), had);
+      if (!inside) return Make(out, a.name, false, Printed(*d), had);
     }
-    return Make(a.name, true, Printed(a.value), had);
+    return Make(out, a.name, true, Printed(a.value), had);
   }
 
-  Result<AttributeCheck> CheckPartOf(const query::Attribute& a, const CandidateObject& c,
-                                     size_t self) {
+  Status CheckPartOf(AttributeCheck& out, const query::Attribute& a, const CandidateObject& c,
+                     size_t self) {
     const std::string had = c.part_of.empty() ? "no whole" : "#" + c.part_of;
     if (a.value.Is<query::ObjectId>()) {
       const std::string& id = a.value.As<query::ObjectId>().id;
-      return Make(a.name, c.part_of == id, "#" + id, had);
+      return Make(out, a.name, c.part_of == id, "#" + id, had);
     }
     if (const query::Description* d = a.value.description()) {
       SHERLOCK_ASSIGN_OR_RETURN(std::vector<size_t> set, Set(*d));
       const bool part = std::any_of(set.begin(), set.end(), [&](size_t i) {
         return i != self && candidates_[i].id == c.part_of;
       });
-      return Make(a.name, part, Printed(*d), had);
+      return Make(out, a.name, part, Printed(*d), had);
     }
     const std::string word = query::WordOf(a.value);
-    return Make(a.name, !word.empty() && c.part_of == word, word, had);
+    return Make(out, a.name, !word.empty() && c.part_of == word, word, had);
   }
 
   // (obj-part handle): some candidate that is part of this one is of the named class.
-  Result<AttributeCheck> CheckObjPart(const query::Attribute& a, const CandidateObject& c) {
+  Status CheckObjPart(AttributeCheck& out, const query::Attribute& a, const CandidateObject& c) {
     const std::string word = query::WordOf(a.value);
     if (word.empty()) return InvalidArgument(query::Print(a) + ": expected a part's class");
     SHERLOCK_ASSIGN_OR_RETURN(ClassId asked, AskedClass(word));
@@ -431,10 +468,10 @@ class MatchRun {
       if (other.part_of != c.id) continue;
       const auto cls = ObjectClass(other.class_name);
       if (cls && kb_.IsSubClassOf(*cls, asked)) {
-        return Make(a.name, true, word, "#" + other.id);
+        return Make(out, a.name, true, word, "#" + other.id);
       }
     }
-    return Make(a.name, false, word, "no such part");
+    return Make(out, a.name, false, word, "no such part");
   }
 
   std::vector<size_t> IndicesOfId(const std::string& id) const {
@@ -449,13 +486,12 @@ class MatchRun {
   const KnowledgeBase& kb_;
   const MatchOptions& o_;
   const std::vector<CandidateObject>& candidates_;
-  std::unordered_map<std::string, std::optional<ClassId>> classes_;
+  std::vector<std::pair<std::string, std::optional<ClassId>>> classes_;
   std::unordered_map<const query::Description*, std::vector<size_t>> sets_;
   bool detail_ = false;
-  std::unordered_map<const query::Attribute*, Bounds> bounds_;
   std::unordered_map<std::string, Result<ClassId>> asked_;
   std::unordered_map<const void*, std::string> printed_;
-  std::unordered_map<const query::Attribute*, std::vector<std::pair<std::string, bool>>> satisfies_;
+  std::unordered_map<const query::Description*, std::vector<PreparedAttribute>> prepared_;
 };
 
 Matcher::Matcher(const KnowledgeBase& kb, MatchOptions options)

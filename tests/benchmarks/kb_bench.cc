@@ -209,7 +209,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
-      ns_[run.run_name.function_name].push_back(run.GetAdjustedRealTime() * ToNs(run.time_unit));
+      ns_[run.run_name.function_name].push_back(run.GetAdjustedCPUTime() * ToNs(run.time_unit));
     }
   }
   double Median(const std::string& name) const {
@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
                 unit, target_ns / scale, unit, t < target_ns ? "met" : "MISSED",
                 b > 0 ? t / b : 0.0, baseline);
   };
-  std::printf("\nmedian CPU times:\n");
+  std::printf("\nmedian CPU times (CPU, not wall: this machine is shared):\n");
   line("load 10,000 classes", "BM_Load10kClasses", "BM_Baseline_RaptorParse10kClasses", 1e9, "ms",
        1e6);
   line("subsumption check", "BM_SubsumptionCheck", "BM_Baseline_SubsumptionByWalkingUp", 100, "ns",

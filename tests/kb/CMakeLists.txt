@@ -5,3 +5,4 @@ sherlock_test(capability_ontology_test SOURCES capability_ontology_test.cc
               LIBS sherlock::kb sherlock::annotators)
 sherlock_test(planner_test SOURCES planner_test.cc LIBS sherlock::kb sherlock::annotators)
 sherlock_test(matcher_test SOURCES matcher_test.cc LIBS sherlock::kb)
+sherlock_test(candidate_from_cas_test SOURCES candidate_from_cas_test.cc LIBS sherlock::kb)
