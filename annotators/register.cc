@@ -6,6 +6,8 @@
 #include "annotators/annotation/geometry_annotator.h"
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
+#include "annotators/experts/container_opening.h"
+#include "annotators/experts/sac_model_fitter.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
@@ -32,6 +34,9 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<LocationAnnotator>();
   registry.Register<BlurScoreAnnotator>();
   registry.Register<CameraMotionAnnotator>();
+  // Task-specific experts (annotators/experts): only the planner adds them.
+  registry.Register<SacModelFitterAnnotator>();
+  registry.Register<ContainerOpeningAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -97,6 +97,60 @@ struct Detection final : AnnotationOf<Detection> {
   FieldList Fields() const override { return {{"name", name}}; }
 };
 
+/// A parametric model fitted to the hypothesis's points by an expert (SacModelFitter):
+/// "cylinder" (axis_C through center_C, radius, height along the axis) or "sphere" (center_C,
+/// radius). volume_m3 is the model's enclosed volume (pi r^2 h, 4/3 pi r^3); for a container
+/// open at the top the knowledge base reads it as the capacity.
+struct ModelFit final : AnnotationOf<ModelFit> {
+  static constexpr std::string_view kTypeName = "ModelFit";
+  std::string model;
+  Eigen::Vector3d center_C = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_C = Eigen::Vector3d::UnitZ();  // unit, pointing up for a cylinder
+  double radius_m = 0.0;
+  double height_m = 0.0;  // cylinders: extent of the points along the axis
+  double volume_m3 = 0.0;
+  double inlier_ratio = 0.0;  // share of the hypothesis's points within the fit's tolerance
+  FieldList Fields() const override {
+    return {{"model", model},
+            {"center", std::vector<double>{center_C.x(), center_C.y(), center_C.z()}},
+            {"axis", std::vector<double>{axis_C.x(), axis_C.y(), axis_C.z()}},
+            {"radius", radius_m},
+            {"height", height_m},
+            {"volume", volume_m3},
+            {"inlier_ratio", inlier_ratio}};
+  }
+};
+
+/// The opening of a container: a circle at its top (centre, normal pointing out of the
+/// container, radius), from a circle fit to the rim points.
+struct Opening final : AnnotationOf<Opening> {
+  static constexpr std::string_view kTypeName = "Opening";
+  Eigen::Vector3d center_C = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_C = Eigen::Vector3d::UnitZ();
+  double radius_m = 0.0;
+  FieldList Fields() const override {
+    return {{"center", std::vector<double>{center_C.x(), center_C.y(), center_C.z()}},
+            {"normal", std::vector<double>{normal_C.x(), normal_C.y(), normal_C.z()}},
+            {"radius", radius_m}};
+  }
+};
+
+/// Where a gripper can take the object, camera frame: contact points in pairs (a two-finger
+/// grasp closes from points[2k] towards points[2k+1]) or single points with an approach
+/// direction, and what they are on ("handle", "faces").
+struct GraspPoints final : AnnotationOf<GraspPoints> {
+  static constexpr std::string_view kTypeName = "GraspPoints";
+  std::string on;
+  std::vector<Eigen::Vector3d> points_C;
+  std::vector<Eigen::Vector3d> approach_C;  // unit, one per point
+  FieldList Fields() const override {
+    std::vector<double> flat, approach;
+    for (const auto& p : points_C) flat.insert(flat.end(), {p.x(), p.y(), p.z()});
+    for (const auto& a : approach_C) approach.insert(approach.end(), {a.x(), a.y(), a.z()});
+    return {{"on", on}, {"points", flat}, {"approach", approach}};
+  }
+};
+
 /// The 3D cluster a hypothesis came from: point count, centroid and the support it stands on.
 struct Cluster final : AnnotationOf<Cluster> {
   static constexpr std::string_view kTypeName = "Cluster";

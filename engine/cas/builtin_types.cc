@@ -76,6 +76,25 @@ void RegisterBuiltinTypes(TypeSystem& types) {
   types.RegisterAnnotation({"Detection",
                             "a named detection by a task-specific expert",
                             {{"name", "string", "", "what was detected"}}});
+  types.RegisterAnnotation({"ModelFit",
+                            "parametric model (cylinder, sphere) fitted to the points",
+                            {{"model", "string", "", "cylinder or sphere"},
+                             {"center", "vector", "m", "model centre, camera frame"},
+                             {"axis", "vector", "", "cylinder axis, camera frame"},
+                             {"radius", "number", "m", "model radius"},
+                             {"height", "number", "m", "cylinder height along its axis"},
+                             {"volume", "number", "m^3", "enclosed volume"},
+                             {"inlier_ratio", "number", "", "share of points on the model"}}});
+  types.RegisterAnnotation({"Opening",
+                            "the opening at the top of a container: a circle",
+                            {{"center", "vector", "m", "circle centre, camera frame"},
+                             {"normal", "vector", "", "out of the container, camera frame"},
+                             {"radius", "number", "m", "circle radius"}}});
+  types.RegisterAnnotation({"GraspPoints",
+                            "where a gripper can take the object",
+                            {{"on", "string", "", "handle or faces"},
+                             {"points", "vector", "m", "x y z per point, camera frame"},
+                             {"approach", "vector", "", "unit approach direction per point"}}});
   types.RegisterAnnotation({"Cluster",
                             "3D cluster the hypothesis came from",
                             {{"centroid", "vector", "m", "centroid, camera frame"},

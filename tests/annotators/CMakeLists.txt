@@ -8,3 +8,4 @@ sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test
 sherlock_test(synthetic_scenes_test SOURCES pipeline/synthetic_scenes_test.cc
               LIBS sherlock::annotators)
 sherlock_test(annotation_test SOURCES annotation/annotation_test.cc LIBS sherlock::annotators)
+add_subdirectory(experts)
