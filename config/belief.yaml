@@ -32,4 +32,5 @@ belief:
   regions: []
   persist_dir: ""                # empty: not persisted
   compact_after_records: 2000
-  reliabilities_file: ""         # learned by `sherlock fusion --learn`; empty: 70% for everyone
+  # Learned by `sherlock fusion --learn`; relative to the config folder; "": 70% for every expert.
+  reliabilities_file: reliabilities.yaml

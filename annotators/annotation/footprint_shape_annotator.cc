@@ -41,6 +41,18 @@ const AnnotatorDescriptor& FootprintShapeAnnotator::Descriptor() {
 FootprintShapeAnnotator::FootprintShapeAnnotator(const ParameterMap& params)
     : flat_ratio_(params.GetDouble("flat_ratio")), round_below_(params.GetDouble("round_below")) {}
 
+double FootprintShapeAnnotator::FootprintFill(const std::vector<Eigen::Vector2f>& uv) {
+  if (uv.size() < 3) return 0.0;
+  std::vector<cv::Point2f> points;
+  points.reserve(uv.size());
+  for (const Eigen::Vector2f& q : uv) points.emplace_back(q.x(), q.y());
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(points, hull);
+  const double rect_area = static_cast<double>(cv::minAreaRect(points).size.area());
+  if (rect_area <= 1e-12) return 0.0;
+  return std::clamp(cv::contourArea(hull) / rect_area, 0.0, 1.0);
+}
+
 Status FootprintShapeAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);
   const auto planes = cas.View<SupportPlanes>(kPlanesView);
@@ -61,21 +73,17 @@ Status FootprintShapeAnnotator::Process(Cas& cas, const RunContext& context) {
       hyp.Add(std::move(shape));
       continue;
     }
-    std::vector<cv::Point2f> uv;
+    std::vector<Eigen::Vector2f> uv;
     const size_t stride = std::max<size_t>(1, hyp.pixels().size() / kMaxPoints);
     for (size_t k = 0; k < hyp.pixels().size(); k += stride) {
       const Eigen::Vector3f& p = cloud->points_C[hyp.pixels()[k]];
       if (!OrganizedCloud::Valid(p)) continue;
       const Eigen::Vector2f q = plane->PlaneCoordinates(p);
-      uv.emplace_back(q.x(), q.y());
+      uv.push_back(q);
     }
     if (uv.size() < 10) continue;
-    std::vector<cv::Point2f> hull;
-    cv::convexHull(uv, hull);
-    const cv::RotatedRect rect = cv::minAreaRect(uv);
-    const double rect_area = static_cast<double>(rect.size.area());
-    if (rect_area <= 0.0) continue;
-    const double fill = std::clamp(cv::contourArea(hull) / rect_area, 0.0, 1.0);
+    const double fill = FootprintFill(uv);
+    if (fill <= 0.0) continue;
     // Scores: 1 at the ideal fill of each shape, falling linearly to 0 at the other's.
     const double box = std::clamp((fill - kDiscFill) / (1.0 - kDiscFill), 0.0, 1.0);
     shape.shape = fill < round_below_ ? "round" : "box";

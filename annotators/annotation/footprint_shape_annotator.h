@@ -1,5 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <vector>
+
 #include "engine/annotator/annotator.h"
 #include "engine/annotator/descriptor.h"
 
@@ -19,6 +22,10 @@ class FootprintShapeAnnotator final : public Annotator {
   static const AnnotatorDescriptor& Descriptor();
   explicit FootprintShapeAnnotator(const ParameterMap& params);
   Status Process(Cas& cas, const RunContext& context) override;
+
+  /// Area of the convex hull of `uv` over the area of the smallest rectangle around them, in
+  /// [0, 1]; 0 for fewer than three points or a degenerate rectangle.
+  static double FootprintFill(const std::vector<Eigen::Vector2f>& uv);
 
  private:
   double flat_ratio_;

@@ -98,9 +98,11 @@ struct BeliefStateOptions {
   std::string persist_dir;
   /// The log is folded into a new snapshot after this many records. Default: 2000.
   int compact_after_records = 2000;
-  /// YAML file of learned expert reliabilities (see ExpertReliabilities); empty: every expert
-  /// counts as 70% accurate. Default: empty.
-  std::string reliabilities_file;
+  /// YAML file of learned expert reliabilities (see ExpertReliabilities, `sherlock fusion
+  /// --learn`), relative to the config folder unless absolute; empty: every expert counts as 70%
+  /// accurate. Default: "reliabilities.yaml" (config/reliabilities.yaml, learned on synthetic
+  /// ground truth).
+  std::string reliabilities_file = "reliabilities.yaml";
 };
 
 /// Reads a `belief:` section. `where` names it in errors ("sherlockd.yaml: belief"); every

@@ -182,4 +182,14 @@ Result<ExpertReliabilities> ExpertReliabilities::Load(const std::string& path) {
   return out;
 }
 
+Result<ExpertReliabilities> LoadConfiguredReliabilities(const std::string& file,
+                                                        const std::string& config_dir) {
+  if (file.empty()) return ExpertReliabilities();
+  const std::string path =
+      file.front() == '/' || config_dir.empty() ? file : config_dir + "/" + file;
+  auto loaded = ExpertReliabilities::Load(path);
+  if (!loaded.ok()) return loaded.status().WithContext("belief.reliabilities_file");
+  return loaded;
+}
+
 }  // namespace sherlock

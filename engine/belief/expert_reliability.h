@@ -50,4 +50,10 @@ class ExpertReliabilities {
   double default_accuracy_;
 };
 
+/// The reliabilities of the belief config's `reliabilities_file` (BeliefStateOptions): a relative
+/// path resolves against `config_dir`; an empty one gives every expert the default accuracy.
+/// A missing or bad file is an error naming the file and the key.
+Result<ExpertReliabilities> LoadConfiguredReliabilities(const std::string& file,
+                                                        const std::string& config_dir);
+
 }  // namespace sherlock

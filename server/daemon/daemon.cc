@@ -82,7 +82,10 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
         belief_options, ParseBeliefStateOptions(YAML::Load(config.belief_yaml), "config: belief"));
   }
   if (belief_options.persist_dir.empty()) belief_options.persist_dir = config.persistence_dir;
-  auto belief = BeliefState::Open(belief_options);
+  SHERLOCK_ASSIGN_OR_RETURN(
+      ExpertReliabilities reliabilities,
+      LoadConfiguredReliabilities(belief_options.reliabilities_file, ConfigDir()));
+  auto belief = BeliefState::Open(belief_options, std::move(reliabilities));
   if (!belief.ok()) return belief.status().WithContext("belief state");
   d->belief = std::move(belief).value();
   if (!d->belief->recovery_report().empty()) {

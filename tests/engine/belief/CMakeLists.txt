@@ -1,9 +1,13 @@
 sherlock_test(belief_test
               SOURCES belief_state_test.cc frame_filter_test.cc expert_reliability_test.cc
-                      belief_options_test.cc
+                      belief_options_test.cc fusion_evaluation_test.cc
               LIBS sherlock::belief yaml-cpp)
 # Forks children and SIGKILLs them: its own target so that sanitizer stages can treat it apart.
 sherlock_test(belief_store_test SOURCES belief_store_test.cc LIBS sherlock::belief)
 # The paper's episodes at a reduced frame rate (the full ones: `sherlock episodes`).
 sherlock_test(paper_episodes_test SOURCES paper_episodes_test.cc
+              LIBS sherlock::belief sherlock::annotators LABELS slow)
+# Fusion scored on the paper episodes of held-out seeds with the shipped reliabilities
+# (config/reliabilities.yaml, learned by `sherlock fusion --learn` on seeds 1-8).
+sherlock_test(fusion_episodes_test SOURCES fusion_episodes_test.cc
               LIBS sherlock::belief sherlock::annotators LABELS slow)
