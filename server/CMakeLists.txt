@@ -47,3 +47,5 @@ set_target_properties(sherlockd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 install(TARGETS sherlockd RUNTIME DESTINATION bin)
 sherlock_helper(episodes offline/episodes_main.cc)
 target_link_libraries(sherlock-episodes PRIVATE sherlock::belief)
+sherlock_helper(fusion offline/fusion_main.cc)
+target_link_libraries(sherlock-fusion PRIVATE sherlock::belief)

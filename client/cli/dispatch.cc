@@ -17,6 +17,7 @@ const std::vector<HelperCommand>& HelperCommands() {
       {"annotators", "list the registered annotators and their descriptors (offline)"},
       {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
       {"episodes", "the paper's pick-and-place episodes table: belief-state sizes, filters off/on"},
+      {"fusion", "learn the experts' reliabilities; fused vs single-expert accuracy (offline)"},
       {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
       {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
       {"analyze", "run a pipeline in-process on one input and print its hypotheses as JSON"},
