@@ -99,8 +99,10 @@ TEST(PlannerTest, LogoIsRefusedByName) {
 TEST(PlannerTest, ValueOutsideEveryDomainIsRefused) {
   auto plan = PlanFor("(detect (an object (shape pyramid)))");
   ASSERT_FALSE(plan.ok());
-  EXPECT_THAT(plan.status().message(),
-              HasSubstr("no annotator can tell (shape pyramid): Shape gives box, round, flat"));
+  // Every shape expert's domain is named, so the user sees what can be asked instead.
+  EXPECT_THAT(plan.status().message(), HasSubstr("no annotator can tell (shape pyramid): "));
+  EXPECT_THAT(plan.status().message(), HasSubstr("FootprintShape gives box, round, flat"));
+  EXPECT_THAT(plan.status().message(), HasSubstr("; Shape gives box, round, flat"));
 }
 
 TEST(PlannerTest, ContinuousPipelineAlreadyServesColor) {
