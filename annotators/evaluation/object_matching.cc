@@ -54,7 +54,8 @@ std::vector<Eigen::Vector3d> HypothesisCentroids(const Cas& cas) {
 }
 
 MatchCounts MatchCentroids(const std::vector<Eigen::Vector3d>& truth,
-                           const std::vector<Eigen::Vector3d>& hypotheses, double max_distance_m) {
+                           const std::vector<Eigen::Vector3d>& hypotheses, double max_distance_m,
+                           std::vector<int>* hypothesis_of_truth) {
   std::vector<std::tuple<double, size_t, size_t>> pairs;
   for (size_t t = 0; t < truth.size(); ++t) {
     for (size_t h = 0; h < hypotheses.size(); ++h) {
@@ -65,9 +66,11 @@ MatchCounts MatchCentroids(const std::vector<Eigen::Vector3d>& truth,
   std::sort(pairs.begin(), pairs.end());
   std::vector<char> truth_used(truth.size(), 0), hyp_used(hypotheses.size(), 0);
   MatchCounts counts{static_cast<int>(truth.size()), static_cast<int>(hypotheses.size()), 0};
+  if (hypothesis_of_truth != nullptr) hypothesis_of_truth->assign(truth.size(), -1);
   for (const auto& [d, t, h] : pairs) {
     if (truth_used[t] || hyp_used[h]) continue;
     truth_used[t] = hyp_used[h] = 1;
+    if (hypothesis_of_truth != nullptr) (*hypothesis_of_truth)[t] = static_cast<int>(h);
     ++counts.matched;
   }
   return counts;

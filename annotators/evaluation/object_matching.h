@@ -40,8 +40,11 @@ struct MatchCounts {
   }
 };
 
-/// One-to-one matching of centroids closer than `max_distance_m`, closest pairs first.
+/// One-to-one matching of centroids closer than `max_distance_m`, closest pairs first. When
+/// `hypothesis_of_truth` is given it receives, per truth centroid, the index of its hypothesis
+/// or -1.
 MatchCounts MatchCentroids(const std::vector<Eigen::Vector3d>& truth,
-                           const std::vector<Eigen::Vector3d>& hypotheses, double max_distance_m);
+                           const std::vector<Eigen::Vector3d>& hypotheses, double max_distance_m,
+                           std::vector<int>* hypothesis_of_truth = nullptr);
 
 }  // namespace sherlock

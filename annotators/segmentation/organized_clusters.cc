@@ -85,7 +85,10 @@ const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
            {"max_footprint_radius_m", ParameterType::kDouble, 0.15,
             "clusters spread wider on the support (RMS radius, metres) are walls or furniture"},
            {"merge_occluded", ParameterType::kBool, true,
-            "join the parts of one object split by a nearer occluder"}},
+            "join the parts of one object split by a nearer occluder"},
+           {"furniture_boundary_share", ParameterType::kDouble, 0.2,
+            "clusters whose outline runs on, depth continuous, into surface above max_height_m "
+            "or on another support along more than this share are furniture (walls, panels)"}},
       .cost_ms = 3.0,
   };
   return d;
@@ -102,7 +105,8 @@ OrganizedClustersAnnotator::OrganizedClustersAnnotator(const ParameterMap& param
       merge_creases_(params.GetBool("merge_creases")),
       fragment_points_(static_cast<int>(params.GetInt("fragment_points"))),
       max_footprint_radius_m_(params.GetDouble("max_footprint_radius_m")),
-      merge_occluded_(params.GetBool("merge_occluded")) {}
+      merge_occluded_(params.GetBool("merge_occluded")),
+      foreign_share_(params.GetDouble("furniture_boundary_share")) {}
 
 Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);
@@ -244,11 +248,42 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   if (merge_creases_)
     AbsorbNearbyFragments(*cloud, 2 * static_cast<size_t>(fragment_points_), parts);
 
+  // 6. Furniture: a wall rising behind a floor or a shelf's side and back panels run on, depth
+  // continuous, into surface that is neither a support nor a candidate of the same support (above
+  // `max_height_m`, or standing on another support). An object ends at its outline: at depth
+  // jumps, at its support, at its own top (a support itself when it is large) or at neighbours.
+  std::vector<int8_t> inlier_of(n, -1);
+  for (size_t s = 0; s < planes->planes.size(); ++s) {
+    for (int32_t i : planes->planes[s].inlier_pixels) inlier_of[i] = static_cast<int8_t>(s);
+  }
+  std::vector<char> in_part(n, 0);
+  for (const auto& part : parts) {
+    for (int32_t i : part.pixels) in_part[i] = 1;
+  }
+  auto ContinuesBeyondSupport = [&](const ClusterPart& part) {
+    size_t links = 0, foreign = 0;
+    for (int32_t i : part.pixels) {
+      const int x = i % w, y = i / w;
+      const int32_t neighbours[4] = {x > 0 ? i - 1 : -1, x + 1 < w ? i + 1 : -1, y > 0 ? i - w : -1,
+                                     y + 1 < h ? i + w : -1};
+      for (int32_t j : neighbours) {
+        if (j < 0 || in_part[j]) continue;
+        ++links;
+        if (!OrganizedCloud::Valid(pts[j]) || inlier_of[j] >= 0 || support[j] == part.support ||
+            !continuous(i, j, 1.f)) {
+          continue;
+        }
+        ++foreign;
+      }
+    }
+    return foreign > static_cast<size_t>(foreign_share_ * static_cast<double>(links));
+  };
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
     if (part.top_height_m < min_object_height_m_) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
+    if (ContinuesBeyondSupport(part)) continue;
     std::sort(part.pixels.begin(), part.pixels.end());
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;

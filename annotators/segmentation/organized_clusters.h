@@ -37,6 +37,7 @@ class OrganizedClustersAnnotator final : public Annotator {
   int fragment_points_;
   double max_footprint_radius_m_;
   bool merge_occluded_;
+  double foreign_share_;
 };
 
 }  // namespace sherlock

@@ -142,7 +142,7 @@ const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
                       "plane distance of inliers at 1 m; grows with the square of the depth"},
                      {"min_area_m2", ParameterType::kDouble, 0.04,
                       "smallest support area (convex hull of its inliers), square metres"},
-                     {"max_planes", ParameterType::kInt, int64_t{4},
+                     {"max_planes", ParameterType::kInt, int64_t{8},
                       "most supports reported per frame"}},
       .cost_ms = 1.5,
   };
