@@ -1,31 +1,31 @@
 # Expert reliabilities: type -> source -> true word -> {said word: count}.
 SemanticColor:
   Color:
-    blue: {blue: 155}
-    brown: {brown: 189}
-    cyan: {cyan: 179}
-    green: {green: 172}
+    blue: {blue: 151}
+    brown: {brown: 173}
+    cyan: {cyan: 175}
+    green: {green: 165}
     magenta: {magenta: 173}
-    orange: {orange: 160}
+    orange: {orange: 163}
     red: {red: 152}
-    yellow: {yellow: 175}
+    yellow: {yellow: 166}
   ColorPrototype:
-    blue: {blue: 155}
-    brown: {brown: 189}
-    cyan: {cyan: 179}
-    green: {green: 172}
+    blue: {blue: 151}
+    brown: {brown: 173}
+    cyan: {cyan: 175}
+    green: {green: 165}
     magenta: {magenta: 173}
-    orange: {brown: 1, orange: 159}
+    orange: {brown: 1, orange: 162}
     red: {red: 152}
-    yellow: {yellow: 175}
+    yellow: {yellow: 166}
 SemanticSize:
   Geometry:
-    medium: {big: 169, medium: 752, small: 8}
-    small: {big: 68, medium: 35, small: 323}
+    medium: {big: 2, medium: 905, small: 2}
+    small: {big: 2, medium: 51, small: 356}
 Shape:
   FootprintShape:
-    box: {box: 699, round: 223}
-    round: {round: 433}
+    box: {box: 705, round: 195}
+    round: {round: 418}
   Shape:
-    box: {box: 922}
-    round: {box: 119, round: 314}
+    box: {box: 900}
+    round: {box: 99, round: 319}

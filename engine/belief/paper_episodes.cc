@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/belief/belief_state.h"
+#include "engine/belief/world_snapshot.h"
 #include "engine/cas/cas.h"
 #include "engine/pipeline/executor.h"
 #include "engine/scene/scene_yaml.h"
@@ -18,6 +19,36 @@ namespace {
 constexpr double kCounterHalfX = 0.8, kCounterY0 = -0.05, kCounterY1 = 0.65, kCounterTop = 0.85;
 constexpr const char* kColors[] = {"red",    "green", "blue",    "yellow",
                                    "orange", "cyan",  "magenta", "brown"};
+
+// Where a belief object and a true object count as the same, metres (objects stand 0.16 m apart).
+constexpr double kScoreRadius_m = 0.1;
+
+std::string At(const Eigen::Vector3d& p) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
+  return text;
+}
+
+// Ground truth enters only here, after the run.
+void ScoreAgainstTruth(const Scene& scene, const WorldSnapshot& snapshot, EpisodeOutcome* out) {
+  const auto believed = snapshot.Confirmed();
+  std::vector<char> used(believed.size(), 0);
+  for (const SceneObject& object : scene.objects) {
+    const Eigen::Vector3d centre = object.X_WO.translation();
+    bool found = false;
+    for (size_t i = 0; i < believed.size(); ++i) {
+      // Object poses are at their base; belief positions at the box centre.
+      const Eigen::Vector3d d = believed[i]->position_W - centre;
+      if (Eigen::Vector2d(d.x(), d.y()).norm() < kScoreRadius_m) found = true, used[i] = 1;
+    }
+    if (!found) out->lost.push_back(object.id + " at " + At(centre));
+  }
+  for (size_t i = 0; i < believed.size(); ++i) {
+    if (used[i]) continue;
+    out->spurious.push_back(believed[i]->id + " at " + At(believed[i]->position_W) + ", " +
+                            std::to_string(believed[i]->observations) + " observations");
+  }
+}
 
 }  // namespace
 
@@ -93,6 +124,8 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
     y << "    - {t: " << at_s << ", action: pick, object: o" << object << ", lift_m: 0.3}\n";
     y << "    - {t: " << at_s + 0.6 << ", action: move, object: o" << object << ", at: ["
       << places[spec.objects + k].first << ", " << places[spec.objects + k].second << "]}\n";
+    // Set down on the counter at the new place (a move keeps the height; a negative lift lowers).
+    y << "    - {t: " << at_s + 1.0 << ", action: pick, object: o" << object << ", lift_m: -0.3}\n";
   }
   return ParseSceneYaml(y.str(), "paper-episode-" + std::to_string(spec.objects));
 }
@@ -123,6 +156,7 @@ Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
   const auto snapshot = belief.Snapshot();
   outcome.believed_objects = snapshot->CountConfirmed();
   outcome.true_objects = static_cast<int>(source.scene().objects.size());
+  ScoreAgainstTruth(source.scene(), *snapshot, &outcome);
   return outcome;
 }
 

@@ -38,6 +38,11 @@ struct EpisodeOutcome {
   int frames = 0;
   int frames_used = 0;
   int ids_kept_through_moves = 0;  // moved objects whose belief object followed them
+  /// Scored after the run against where the objects finally are: true objects with no confirmed
+  /// belief object within 0.1 m ("o3 at (x, y)"), and confirmed belief objects with no true object
+  /// there ("obj-7 at (x, y), 12 observations").
+  std::vector<std::string> lost;
+  std::vector<std::string> spurious;
 };
 
 /// Plays `scene` through `pipeline` (the continuous pipeline) into a fresh belief state with

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "scene seed (seeds below 101 were used for tuning)")
       ->capture_default_str();
   app.add_option("--rate", rate_hz, "frame rate in Hz")->capture_default_str();
+  bool explain = false;
+  app.add_flag("--explain", explain,
+               "after each run, name the true objects missing from the belief state and the "
+               "spurious belief objects (scored against ground truth after the run)");
   int only = 0;
   app.add_option("--only", only, "run only the episode with this many objects (9, 15, 20, 25)");
   CLI11_PARSE(app, argc, argv);
@@ -61,6 +65,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sherlock episodes: %s\n",
                    (with_off.ok() ? with_on.status() : with_off.status()).ToString().c_str());
       return 1;
+    }
+    if (explain) {
+      for (const auto* run : {&*with_off, &*with_on}) {
+        const char* which = run == &*with_off ? "off" : "on";
+        for (const std::string& lost : run->lost)
+          std::printf("  filters %s: lost %s\n", which, lost.c_str());
+        for (const std::string& extra : run->spurious) {
+          std::printf("  filters %s: spurious %s\n", which, extra.c_str());
+        }
+      }
     }
     exact += with_on->believed_objects == with_on->true_objects;
     std::printf("%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d (%d of %d frames used)\n",
