@@ -7,6 +7,7 @@
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
 #include "annotators/experts/container_opening.h"
+#include "annotators/experts/handle_detector.h"
 #include "annotators/experts/sac_model_fitter.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
@@ -37,6 +38,7 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   // Task-specific experts (annotators/experts): only the planner adds them.
   registry.Register<SacModelFitterAnnotator>();
   registry.Register<ContainerOpeningAnnotator>();
+  registry.Register<HandleDetectorAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

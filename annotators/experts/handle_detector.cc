@@ -53,8 +53,12 @@ const AnnotatorDescriptor& HandleDetectorAnnotator::Descriptor() {
            {"max_protrusion_m", ParameterType::kDouble, 0.08, "farthest a handle stands out"},
            {"min_length_m", ParameterType::kDouble, 0.05, "shortest handle"},
            {"max_length_m", ParameterType::kDouble, 0.7, "longest handle"},
-           {"max_width_m", ParameterType::kDouble, 0.035, "widest handle across its length"},
-           {"min_pixels", ParameterType::kInt, int64_t{40}, "smallest handle in pixels"}},
+           {"max_width_m", ParameterType::kDouble, 0.03, "widest handle across its length"},
+           {"min_pixels", ParameterType::kInt, int64_t{40}, "smallest handle in pixels"},
+           {"up_facing", ParameterType::kDouble, 0.8,
+            "pixels whose |normal . up| exceeds this face up and are no handle's front"},
+           {"min_on_front", ParameterType::kDouble, 0.45,
+            "share of the valid pixels around a handle that must lie on its front"}},
       .cost_ms = 12.0,
   };
   return d;
@@ -70,7 +74,9 @@ HandleDetectorAnnotator::HandleDetectorAnnotator(const ParameterMap& params)
       min_length_m_(params.GetDouble("min_length_m")),
       max_length_m_(params.GetDouble("max_length_m")),
       max_width_m_(params.GetDouble("max_width_m")),
-      min_pixels_(static_cast<int>(params.GetInt("min_pixels"))) {}
+      min_pixels_(static_cast<int>(params.GetInt("min_pixels"))),
+      up_facing_(params.GetDouble("up_facing")),
+      min_on_front_(params.GetDouble("min_on_front")) {}
 
 Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);
@@ -136,6 +142,19 @@ Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
     points = rest;
     pixel_of = std::move(rest_pixels);
   }
+  // Pixels no handle can be on: the horizontal supports, surfaces facing up (the counter's edge
+  // seen from above), and the handles already found on an earlier front (the cabinet and its
+  // drawer fronts can be two planes a centimetre apart).
+  cv::Mat excluded = cv::Mat::zeros(h, w, CV_8U);
+  if (planes != nullptr) {
+    for (const SupportPlane& support : planes->planes) {
+      for (int32_t i : support.inlier_pixels) excluded.data[i] = 1;
+    }
+  }
+  for (int32_t i = 0; i < w * h; ++i) {
+    const Eigen::Vector3f& n = normals->normals_C[i];
+    if (n.z() == n.z() && std::abs(n.dot(up_C)) > up_facing_) excluded.data[i] = 1;
+  }
   for (const Front& front : fronts) {
     if (context.ShouldStop()) return Cancelled("HandleDetector: told to stop");
     const Roi& r = front.roi;
@@ -146,7 +165,9 @@ Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
         const Eigen::Vector3f& p = cloud->at(x, y);
         if (!OrganizedCloud::Valid(p)) continue;
         const float d = front.normal_C.dot(p) + front.offset_m;
-        if (d >= min_protrusion_m_ && d <= max_protrusion_m_) mask.at<uint8_t>(y, x) = 255;
+        if (d >= min_protrusion_m_ && d <= max_protrusion_m_ && !excluded.at<uint8_t>(y, x)) {
+          mask.at<uint8_t>(y, x) = 255;
+        }
         if (std::abs(d) <= plane_distance_m_) on_front.at<uint8_t>(y, x) = 1;
       }
     }
@@ -202,8 +223,9 @@ Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
           on += on_front.at<uint8_t>(y, x);
         }
       }
-      if (around == 0 || on < 0.3 * around) continue;
+      if (around == 0 || on < min_on_front_ * around) continue;
       std::sort(pixels.begin(), pixels.end());
+      for (int32_t i : pixels) excluded.data[i] = 1;
       Hypothesis& hyp = cas.AddHypothesis(std::move(pixels));
       Cluster cluster;
       cluster.source = "HandleDetector";

@@ -34,6 +34,8 @@ class HandleDetectorAnnotator final : public Annotator {
   double max_length_m_;
   double max_width_m_;
   int min_pixels_;
+  double up_facing_;
+  double min_on_front_;
 };
 
 }  // namespace sherlock
