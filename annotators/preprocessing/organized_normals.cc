@@ -1,5 +1,6 @@
 #include "annotators/preprocessing/organized_normals.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,31 +9,37 @@
 namespace sherlock {
 namespace {
 
-// One pass of a box average along rows (step 1) or columns (step w) over neighbours within
+// One pass of a box average along rows (stride 1) or columns (stride w) over neighbours within
 // `radius` that are valid and depth-continuous with the centre; the result is renormalised.
+// The depth of each valid normal's point (NaN where the normal is not) makes one comparison test
+// both, and the window is clipped to the image once per pixel, so the inner loop has no branch
+// but the continuity test (this pass was the pipeline's hottest loop).
 void BoxPass(const OrganizedCloud& cloud, int radius, float ratio, bool along_rows,
              const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>& out) {
   const int w = cloud.width, h = cloud.height;
-  const int step = along_rows ? 1 : w;
+  const int stride = along_rows ? 1 : w, len = along_rows ? w : h;
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> z_of(in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    z_of[i] = in[i].z() == in[i].z() ? cloud.points_C[i].z() : nan;
+  }
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const int i = y * w + x;
-      const Eigen::Vector3f& c = in[i];
-      if (c.z() != c.z()) {
+      const float z = z_of[i];
+      if (z != z) {
         out[i] = Eigen::Vector3f(nan, nan, nan);
         continue;
       }
-      const int pos = along_rows ? x : y, len = along_rows ? w : h;
-      const float z = cloud.points_C[i].z(), jump = ratio * z;
-      Eigen::Vector3f sum = c;
-      for (int d = -radius; d <= radius; ++d) {
-        if (d == 0 || pos + d < 0 || pos + d >= len) continue;
-        const int j = i + d * step;
-        const Eigen::Vector3f& q = in[j];
-        if (q.z() == q.z() && std::abs(cloud.points_C[j].z() - z) < jump) sum += q;
+      const int pos = along_rows ? x : y;
+      const int first = std::max(-radius, -pos), last = std::min(radius, len - 1 - pos);
+      const float jump = ratio * z;
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (int d = first; d <= last; ++d) {
+        const int j = i + d * stride;
+        if (std::abs(z_of[j] - z) < jump) sum += in[j];  // the centre itself passes
       }
-      out[i] = sum.normalized();
+      out[i] = sum * (1.f / sum.norm());
     }
   }
 }

@@ -256,10 +256,17 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   for (size_t s = 0; s < planes->planes.size(); ++s) {
     for (int32_t i : planes->planes[s].inlier_pixels) inlier_of[i] = static_cast<int8_t>(s);
   }
-  std::vector<char> in_part(n, 0);
-  for (const auto& part : parts) {
-    for (int32_t i : part.pixels) in_part[i] = 1;
+  // Each part's pixels back in ascending order (merges appended them) by one scan of the frame,
+  // cheaper than sorting every part.
+  std::vector<int32_t> owner(n, -1);
+  for (size_t p = 0; p < parts.size(); ++p) {
+    for (int32_t i : parts[p].pixels) owner[i] = static_cast<int32_t>(p);
+    parts[p].pixels.clear();
   }
+  for (size_t i = 0; i < n; ++i) {
+    if (owner[i] >= 0) parts[owner[i]].pixels.push_back(static_cast<int32_t>(i));
+  }
+  auto in_part = [&](int32_t i) { return owner[i] >= 0; };
   auto ContinuesBeyondSupport = [&](const ClusterPart& part) {
     size_t links = 0, foreign = 0;
     for (int32_t i : part.pixels) {
@@ -267,7 +274,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
       const int32_t neighbours[4] = {x > 0 ? i - 1 : -1, x + 1 < w ? i + 1 : -1, y > 0 ? i - w : -1,
                                      y + 1 < h ? i + w : -1};
       for (int32_t j : neighbours) {
-        if (j < 0 || in_part[j]) continue;
+        if (j < 0 || in_part(j)) continue;
         ++links;
         if (!OrganizedCloud::Valid(pts[j]) || inlier_of[j] >= 0 || support[j] == part.support ||
             !continuous(i, j, 1.f)) {
@@ -284,7 +291,6 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (part.top_height_m < min_object_height_m_) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     if (ContinuesBeyondSupport(part)) continue;
-    std::sort(part.pixels.begin(), part.pixels.end());
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;
     cluster.source = "OrganizedClusters";
