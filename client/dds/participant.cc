@@ -1,6 +1,7 @@
 #include "client/dds/participant.h"
 
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <mutex>
 
@@ -26,6 +27,22 @@ std::string LargeSampleConfigXml() {
       "</General><Internal><SocketReceiveBufferSize min=\"4MB\"/></Internal>");
 }
 
+namespace {
+
+// $SHERLOCK_DDS_CONFIG names a Cyclone XML file used when the caller gives no XML: how a
+// container or a host off loopback configures every process (config/dds/, docker/README.md)
+// without a flag in each program. Cyclone expands ${VAR} inside it.
+Result<std::string> DefaultConfigXml() {
+  const char* path = std::getenv("SHERLOCK_DDS_CONFIG");
+  if (path == nullptr || *path == '\0') return LoopbackConfigXml();
+  if (!std::ifstream(path).good()) {
+    return NotFound(std::string("SHERLOCK_DDS_CONFIG: cannot open DDS config file '") + path + "'");
+  }
+  return "file://" + std::string(path);
+}
+
+}  // namespace
+
 Result<Entity> CreateParticipant(uint32_t domain_id, const std::string& config_xml) {
   // A domain is configured once per process; its handle lives as long as the process so that
   // participants made later share it.
@@ -34,7 +51,10 @@ Result<Entity> CreateParticipant(uint32_t domain_id, const std::string& config_x
   {
     std::lock_guard lock(mu);
     if (domains->count(domain_id) == 0) {
-      const std::string xml = config_xml.empty() ? LoopbackConfigXml() : config_xml;
+      std::string xml = config_xml;
+      if (xml.empty()) {
+        SHERLOCK_ASSIGN_OR_RETURN(xml, DefaultConfigXml());
+      }
       const dds_entity_t domain = dds_create_domain(domain_id, xml.c_str());
       if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
         return FromDds(domain, "configure DDS domain " + std::to_string(domain_id));

@@ -16,7 +16,8 @@ std::string LoopbackConfigXml(const std::string& extra = "");
 std::string LargeSampleConfigXml();
 
 /// Creates a participant on `domain_id`. The first call for a domain in this process configures
-/// it with `config_xml` (empty: LoopbackConfigXml()); later calls share that configuration.
+/// it with `config_xml` (empty: the file $SHERLOCK_DDS_CONFIG names, else LoopbackConfigXml());
+/// later calls share that configuration.
 Result<Entity> CreateParticipant(uint32_t domain_id, const std::string& config_xml = "");
 
 /// The domain id from $SHERLOCK_DDS_DOMAIN, else `fallback`.

@@ -88,6 +88,17 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
       std::sort(batch.begin(), batch.end());
       for (int i : batch) {
         StepReport& r = report.steps[i];
+        if (options.disable_after_overruns > 0 && IsDisabled(steps[i])) {
+          r.status = FailedPrecondition("annotator '" + r.annotator +
+                                        "' not run: disabled after overrunning its deadline on " +
+                                        std::to_string(options.disable_after_overruns) +
+                                        " frames in a row");
+          ++state->finished;
+          for (int d : state->dependents[i]) {
+            if (--state->waiting_on[d] == 0) state->ready.push_back(d);
+          }
+          continue;
+        }
         const bool late = Clock::now() >= options.frame_deadline;
         if (late || options.stop.stop_requested()) {
           r.status = late ? DeadlineExceeded("annotator '" + r.annotator +
@@ -106,7 +117,8 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
         state->running_deadline[i] = deadline;
         ++state->in_flight;
         RunContext context{deadline, state->stops[i]->get_token()};
-        pool_.Submit([state, i, context, &steps, &cas, &report]() {
+        const int disable_after = options.disable_after_overruns;
+        pool_.Submit([this, state, i, context, disable_after, &steps, &cas, &report]() {
           const Clock::time_point start = Clock::now();
           Status status = RunOne(steps[i], cas, context);
           const double ms = MsSince(start);
@@ -120,6 +132,7 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
                 (status.ok() ? std::string() : " (" + status.message() + ")"));
           }
           done.status = std::move(status);
+          if (disable_after > 0) CountOverrun(steps[i], state->told_to_stop[i], disable_after);
           state->running_deadline[i].reset();
           --state->in_flight;
           ++state->finished;
@@ -156,6 +169,31 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
   // Every step has finished; no worker touches `report` or `cas` any more.
   report.total_ms = MsSince(frame_start);
   return report;
+}
+
+void Executor::CountOverrun(const PipelineStep& step, bool overran, int limit) {
+  std::lock_guard lock(overrun_mu_);
+  int& in_a_row = overruns_in_a_row_[step.annotator.get()];
+  in_a_row = overran ? in_a_row + 1 : 0;
+  if (in_a_row >= limit && disabled_.count(step.annotator.get()) == 0) {
+    disabled_[step.annotator.get()] = step.descriptor->name;
+    std::fprintf(stderr,
+                 "warning: annotator '%s' overran its deadline on %d frames in a row; disabled "
+                 "(the pipeline goes on without it)\n",
+                 step.descriptor->name.c_str(), in_a_row);
+  }
+}
+
+bool Executor::IsDisabled(const PipelineStep& step) const {
+  std::lock_guard lock(overrun_mu_);
+  return disabled_.count(step.annotator.get()) > 0;
+}
+
+std::vector<std::string> Executor::Disabled() const {
+  std::lock_guard lock(overrun_mu_);
+  std::vector<std::string> names;
+  for (const auto& [annotator, name] : disabled_) names.push_back(name);
+  return names;
 }
 
 std::string FormatTimings(const FrameReport& report) {

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <chrono>
+#include <map>
+#include <mutex>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -37,6 +39,10 @@ struct ExecutionOptions {
   bool parallel = true;
   /// Stops the frame from outside (daemon shutdown): running steps are told to stop.
   std::stop_token stop;
+  /// An annotator told to stop on this many frames in a row is disabled: skipped from then on
+  /// (this executor remembers it), with a warning on stderr. For pipelines that live as long as
+  /// the executor (the continuous loop). Default: 0, never.
+  int disable_after_overruns = 0;
 };
 
 /// Runs pipelines on Cas objects with a shared worker pool.
@@ -50,7 +56,17 @@ class Executor {
 
   FrameReport Run(const Pipeline& pipeline, Cas& cas, const ExecutionOptions& options = {});
 
+  /// Names of the annotators disabled for overrunning (see disable_after_overruns).
+  std::vector<std::string> Disabled() const;
+
  private:
+  // Overruns in a row, and the disabled, by annotator instance.
+  void CountOverrun(const PipelineStep& step, bool overran, int limit);
+  bool IsDisabled(const PipelineStep& step) const;
+
+  mutable std::mutex overrun_mu_;
+  std::map<const Annotator*, int> overruns_in_a_row_;
+  std::map<const Annotator*, std::string> disabled_;
   ThreadPool pool_;
 };
 

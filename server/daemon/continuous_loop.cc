@@ -8,6 +8,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr size_t kWindow = 32;
+// An annotator that overruns its budget on this many frames in a row is disabled: one slow
+// frame is tolerated, a persistently slow annotator must not cost the loop its rate.
+constexpr int kDisableAfterOverruns = 5;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -57,6 +60,7 @@ LoopStats ContinuousLoop::stats() const {
   std::lock_guard lock(mu_);
   LoopStats s = stats_;
   for (const auto& [name, v] : recent_ms_) s.median_ms[name] = Median(v);
+  s.disabled_annotators = executor_.Disabled();
   if (latest_ != nullptr) {
     s.latest_frame_age_s = static_cast<double>(NowNs() - latest_->frame().stamp_ns) * 1e-9;
   }
@@ -92,6 +96,7 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
       Clock::now() +
       std::chrono::milliseconds(static_cast<int>(std::max(1000.0, 4000.0 / rate_hz_)));
   options.stop = stop;
+  options.disable_after_overruns = kDisableAfterOverruns;
   const FrameReport report = executor_.Run(pipeline_, *cas, options);
   std::shared_ptr<const Cas> done = std::move(cas);
   if (consumer_) consumer_(done, report);
@@ -119,6 +124,10 @@ void ContinuousLoop::Run(const std::stop_token& stop) {
       while (recent_starts_.size() > 200) recent_starts_.erase(recent_starts_.begin());
     }
     Iterate(stop);
+    {
+      std::lock_guard lock(mu_);
+      ++stats_.iterations;
+    }
     tick += period;
     const auto now = Clock::now();
     if (now > tick) {  // overran: skip the missed periods instead of running them late

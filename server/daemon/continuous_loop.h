@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/pipeline/executor.h"
 #include "engine/sources/frame_source.h"
@@ -18,10 +19,12 @@ struct LoopStats {
   double target_rate_hz = 0;
   double achieved_rate_hz = 0;  // over the last few seconds
   uint64_t frames = 0;
+  uint64_t iterations = 0;  // finished iterations, frames or not: the supervisor's heartbeat
   uint64_t skipped = 0;                     // periods missed because an iteration overran
   std::string source_state = "starting";    // "running", "ended", or the source's error
   double latest_frame_age_s = -1;           // since the latest processed frame's stamp; -1: none
   std::map<std::string, double> median_ms;  // per annotator, over the last 32 frames
+  std::vector<std::string> disabled_annotators;  // for overrunning on 5 frames in a row
 };
 
 /// Called on the loop thread after each frame with the analysed Cas.

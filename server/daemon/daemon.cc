@@ -11,6 +11,7 @@
 #include "kb/robot/robot_description.h"
 #include "server/common/paths.h"
 #include "server/daemon/continuous_loop.h"
+#include "server/daemon/fault_injection.h"
 #include "server/daemon/perception_handler.h"
 #include "server/daemon/source_factory.h"
 #include "server/service/health_publisher.h"
@@ -28,6 +29,7 @@ std::string RobotPath(const std::string& name) {
 
 struct Daemon::Impl {
   DaemonConfig config;
+  Registry registry;  // the built-in annotators (and FaultInjection with test_faults)
   PipelineSpec continuous_spec;
   std::optional<Pipeline> continuous;
   std::optional<kb::KnowledgeBase> kb;
@@ -65,7 +67,9 @@ Daemon::Daemon(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   auto d = std::make_unique<Impl>();
   d->config = config;
-  const Registry& registry = BuiltinRegistry();
+  d->registry = BuiltinRegistry();
+  if (config.test_faults) RegisterFaultInjection(d->registry);
+  const Registry& registry = d->registry;
   SHERLOCK_ASSIGN_OR_RETURN(d->continuous_spec, LoadPipelineSpec(PipelinePath(config.pipeline)));
   SHERLOCK_ASSIGN_OR_RETURN(Pipeline pipeline, Pipeline::Build(registry, d->continuous_spec));
   d->continuous.emplace(std::move(pipeline));
@@ -149,6 +153,8 @@ Daemon::~Daemon() {
   const Status s = impl_->belief->Acknowledge();
   if (!s.ok()) std::fprintf(stderr, "sherlockd: final persist: %s\n", s.ToString().c_str());
 }
+
+uint64_t Daemon::LoopIterations() const { return impl_->loop->stats().iterations; }
 
 std::string Daemon::Describe() const {
   char line[512];

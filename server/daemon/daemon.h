@@ -22,6 +22,8 @@ class Daemon {
 
   /// One line for the log: domain, source, pipeline, rate, objects restored.
   std::string Describe() const;
+  /// Iterations the continuous loop finished so far; it stops growing when the loop hangs.
+  uint64_t LoopIterations() const;
 
  private:
   struct Impl;

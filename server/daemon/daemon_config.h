@@ -57,6 +57,9 @@ struct DaemonConfig {
   std::string persistence_dir;
   QueryConfig queries;
   DdsConfig dds;
+  /// Registers the test-only FaultInjection annotator; set by sherlockd --enable-test-faults,
+  /// never from the YAML file. Default: false.
+  bool test_faults = false;
   /// The `belief:` section as YAML text, parsed by the belief state's own options. Default: "".
   std::string belief_yaml;
 };

@@ -104,6 +104,40 @@ TEST(ExecutorTest, AnnotatorPastItsDeadlineIsToldToStopAndTheFrameGoesOn) {
   EXPECT_NE(cas.hypotheses()[0].Get<testing::MarkX>(), nullptr);
 }
 
+TEST(ExecutorTest, AnAnnotatorOverrunningOnFramesInARowIsDisabledAndTheFramesGoOn) {
+  const Pipeline p = Build({"Generator", "Sleeper", "MarkerX"});
+  Executor executor;
+  ExecutionOptions options;
+  options.step_timeout = std::chrono::milliseconds(20);
+  options.parallel = false;
+  options.disable_after_overruns = 3;
+  for (int frame = 0; frame < 5; ++frame) {
+    Cas cas(TinyFrame());
+    const FrameReport report = executor.Run(p, cas, options);
+    if (frame < 3) {
+      EXPECT_TRUE(report.steps[1].ran) << frame;
+      EXPECT_EQ(report.steps[1].status.code(), StatusCode::kDeadlineExceeded) << frame;
+    } else {
+      EXPECT_FALSE(report.steps[1].ran) << frame;
+      EXPECT_EQ(report.steps[1].status.message(),
+                "annotator 'Sleeper' not run: disabled after overrunning its deadline on 3 frames "
+                "in a row");
+    }
+    EXPECT_TRUE(report.steps[2].status.ok()) << frame;  // the frame goes on without it
+    EXPECT_NE(cas.hypotheses()[0].Get<testing::MarkX>(), nullptr) << frame;
+    EXPECT_EQ(executor.Disabled().size(), frame < 2 ? 0u : 1u) << frame;
+  }
+  EXPECT_EQ(executor.Disabled(), std::vector<std::string>{"Sleeper"});
+  // Without the option nothing is ever disabled.
+  Executor patient;
+  options.disable_after_overruns = 0;
+  for (int frame = 0; frame < 4; ++frame) {
+    Cas cas(TinyFrame());
+    EXPECT_TRUE(patient.Run(p, cas, options).steps[1].ran);
+  }
+  EXPECT_TRUE(patient.Disabled().empty());
+}
+
 TEST(ExecutorTest, StepsNotStartedByTheFrameDeadlineAreSkipped) {
   const Pipeline p = Build({"Generator", "MarkerX"});
   Executor executor;

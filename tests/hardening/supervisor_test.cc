@@ -1,0 +1,134 @@
+// sherlockd --supervise survives a daemon that crashes (a real SIGSEGV) or hangs in an annotator
+// that never looks at its stop token: the supervisor restarts it, and it comes back with its
+// belief state from disk. Prints the time from the fault to the first answer of the new daemon.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "../integration/daemon_process.h"
+#include "sherlock/client.h"
+
+namespace sherlock {
+namespace {
+
+// The object count of the newest "sherlockd: serving on ...; N objects believed" line: what the
+// daemon restored from disk before its first frame. -1 when there is no such line.
+int RestoredCount(const std::string& output) {
+  const size_t end = output.rfind(" objects believed");
+  if (end == std::string::npos) return -1;
+  const size_t start = output.rfind(' ', end - 1);
+  return std::atoi(output.substr(start + 1, end - start - 1).c_str());
+}
+
+using namespace std::chrono_literals;
+using testing::BinaryPath;
+using testing::ChildProcess;
+using testing::TestDomain;
+using Clock = std::chrono::steady_clock;
+
+struct Setup {
+  std::string dir, config, trigger;
+};
+
+// A daemon config whose pipeline is the continuous one plus FaultInjection in `mode`.
+Setup MakeSetup(const std::string& mode) {
+  char path[] = "/tmp/sherlock-supervisor-XXXXXX";
+  Setup s;
+  s.dir = mkdtemp(path);
+  s.trigger = s.dir + "/fire";
+  std::ifstream continuous(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  std::ofstream pipeline(s.dir + "/pipeline.yaml");
+  pipeline << continuous.rdbuf();
+  pipeline << "  - name: FaultInjection\n    params: {trigger: " << s.trigger << ", mode: " << mode
+           << "}\n";
+  pipeline.close();
+  s.config = s.dir + "/sherlockd.yaml";
+  std::ofstream(s.config) << "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
+                          << "pipeline: " << s.dir << "/pipeline.yaml\n"
+                          << "rate_hz: 4\n"
+                          << "persistence_dir: " << s.dir << "/belief\n";
+  return s;
+}
+
+// Ids of the objects the daemon answers "(detect (an object))" with; empty if it does not
+// answer (yet).
+std::set<std::string> BelievedIds(int domain) {
+  client::ClientOptions options;
+  options.domain_id = domain;
+  options.discovery_timeout = 5s;
+  auto c = client::Client::Connect(options);
+  if (!c.ok()) return {};
+  const client::QueryResult r = c.value()->Query("(detect (an object))", 5s);
+  std::set<std::string> ids;
+  for (const auto& o : r.objects) ids.insert(o.id);
+  return ids;
+}
+
+std::set<std::string> WaitForObjects(int domain, std::chrono::seconds limit) {
+  const auto give_up = Clock::now() + limit;
+  while (Clock::now() < give_up) {
+    auto ids = BelievedIds(domain);
+    if (!ids.empty()) return ids;
+    std::this_thread::sleep_for(200ms);
+  }
+  return {};
+}
+
+void ExpectRestartWithBeliefState(const std::string& mode, const std::string& supervisor_says) {
+  const Setup s = MakeSetup(mode);
+  const int domain = TestDomain();
+  ChildProcess daemon({BinaryPath("sherlockd"), "--supervise", "--enable-test-faults",
+                       "--hang-timeout-ms", "5000", "--config", s.config, "--domain",
+                       std::to_string(domain)});
+  const std::set<std::string> before = WaitForObjects(domain, 90s);
+  ASSERT_FALSE(before.empty()) << daemon.Output();
+  std::this_thread::sleep_for(1s);  // a few more frames, every change made durable
+
+  const auto fault = Clock::now();
+  std::ofstream(s.trigger).flush();
+  const auto give_up = Clock::now() + 60s;
+  while (daemon.Output().find(supervisor_says) == std::string::npos && Clock::now() < give_up) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(daemon.Output().find(supervisor_says), std::string::npos) << daemon.Output();
+  const auto noticed = Clock::now();
+  const std::set<std::string> after = WaitForObjects(domain, 90s);
+  const auto back = Clock::now();
+  ASSERT_FALSE(after.empty()) << daemon.Output();
+  std::printf(
+      "supervisor (%s): fault noticed after %.2f s, answering again after %.2f s; "
+      "%zu objects before, %zu after\n",
+      mode.c_str(), std::chrono::duration<double>(noticed - fault).count(),
+      std::chrono::duration<double>(back - fault).count(), before.size(), after.size());
+  // The same objects, by id: restored from disk (a fresh belief state would give new ids).
+  for (const auto& id : before)
+    EXPECT_EQ(after.count(id), 1u) << id << " lost\n" << daemon.Output();
+  EXPECT_GT(RestoredCount(daemon.Output()), 0) << daemon.Output();
+  EXPECT_NE(daemon.Output().find("started the daemon (pid"), std::string::npos);
+
+  const int status = daemon.Stop(SIGTERM, 20000);
+  ASSERT_NE(status, -1) << daemon.Output();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << daemon.Output();
+  std::filesystem::remove_all(s.dir);
+}
+
+TEST(SupervisorTest, ASegfaultingDaemonIsRestartedWithItsBeliefState) {
+  ExpectRestartWithBeliefState("segfault", "was killed by signal 11");
+}
+
+TEST(SupervisorTest, ADaemonHungInAnAnnotatorIsKilledAndRestartedWithItsBeliefState) {
+  ExpectRestartWithBeliefState("hang", "it hangs; killing it");
+}
+
+}  // namespace
+}  // namespace sherlock
