@@ -9,11 +9,13 @@ endif()
 set(SHERLOCK_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 add_custom_target(sherlock_fuzz_targets)
 
-# sherlock_fuzzer(name LIBS lib...): the fuzzer <name>_fuzz from <name>_fuzz.cc; the libraries it
-# tests get libFuzzer's coverage instrumentation and the sanitizers too.
+# sherlock_fuzzer(name [SOURCES extra.cc...] [LIBS lib...]): the fuzzer <name>_fuzz from
+# <name>_fuzz.cc and the extra sources (compiled into it, so a single file of a big library is
+# fuzzed without building the whole library with clang); the libraries it tests get libFuzzer's
+# coverage instrumentation and the sanitizers too.
 function(sherlock_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name}_fuzz ${name}_fuzz.cc)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name}_fuzz ${name}_fuzz.cc ${ARG_SOURCES})
   sherlock_warnings(${name}_fuzz)
   target_compile_options(${name}_fuzz PRIVATE ${SHERLOCK_FUZZ_FLAGS})
   target_link_options(${name}_fuzz PRIVATE ${SHERLOCK_FUZZ_FLAGS})
@@ -30,3 +32,11 @@ function(sherlock_fuzzer name)
 endfunction()
 
 sherlock_fuzzer(query LIBS sherlock::query)
+# The daemon config loader alone (sherlock::daemon would pull in the whole daemon).
+sherlock_fuzzer(daemon_config SOURCES ${PROJECT_SOURCE_DIR}/server/daemon/daemon_config.cc
+                LIBS sherlock::base)
+target_link_libraries(daemon_config_fuzz PRIVATE yaml-cpp)
+# The file readers: PCD (PCL), PNG pairs (OpenCV) and recordings (Protobuf), in sherlock::engine.
+sherlock_fuzzer(pcd LIBS sherlock::engine)
+sherlock_fuzzer(png LIBS sherlock::engine)
+sherlock_fuzzer(recording LIBS sherlock::engine)
