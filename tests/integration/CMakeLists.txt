@@ -5,3 +5,11 @@ add_dependencies(daemon_test sherlockd sherlock)
 sherlock_test(analyze_test SOURCES daemon_process.cc analyze_test.cc
               LIBS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(analyze_test sherlock sherlock-analyze)
+sherlock_test(restart_test SOURCES daemon_process.cc restart_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(restart_test sherlockd)
+sherlock_test(planned_query_test SOURCES daemon_process.cc planned_query_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(planned_query_test sherlockd)
+sherlock_test(demo_test SOURCES daemon_process.cc demo_test.cc LABELS integration)
+add_dependencies(demo_test sherlockd sherlock)
