@@ -11,6 +11,7 @@ belief:
     size_weight: 0.5             # relative difference of the largest extents
     attribute_weight: 0.3        # per disagreeing fused word (colour, shape, class)
     reappear_max_cost: 0.45      # appearance cost for a vanished object to be found elsewhere
+    reappear_window_s: 3.0       # a look-alike first seen this soon after a vanished one is it
     confirm_after: 3             # frames before an object is published
     forget_tentative_after: 2    # misses before a tentative object is dropped
     disappear_after: 3           # misses before a confirmed object is marked disappeared

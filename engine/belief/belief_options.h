@@ -43,6 +43,11 @@ struct IdentityOptions {
   /// observation to take over an object that vanished elsewhere: a picked-and-placed object keeps
   /// its id. Default: 0.45.
   double reappear_max_cost = 0.45;
+  /// When an object is marked disappeared, an object first seen at most this long after it was
+  /// last seen that looks alike (reappear_max_cost) is taken for it, moved: its id goes back to
+  /// the vanished one. A picked-and-placed object is often seen at its new place before its old
+  /// place has been seen empty often enough to call it gone. 0 turns this off. Default: 3 s.
+  double reappear_window_s = 3.0;
   /// Frames an object must be matched in before it is confirmed (published). Default: 3.
   int confirm_after = 3;
   /// A tentative object that should have been seen this many times in a row and was not is

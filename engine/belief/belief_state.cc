@@ -55,6 +55,25 @@ std::vector<std::pair<int, int>> MutualBest(std::vector<std::tuple<int, int, dou
   return pairs;
 }
 
+// Where an observed object stands: its centre, at a little above its lowest point when that is
+// known (a few stray points below the object must not take it out of a region).
+constexpr double kStandingAbove_m = 0.05;
+Eigen::Vector3d StandingPoint(const Observation& obs) {
+  if (!std::isfinite(obs.bottom_z_W)) return obs.position_W;
+  return {obs.position_W.x(), obs.position_W.y(), obs.bottom_z_W + kStandingAbove_m};
+}
+
+// The most probable word and its posterior from the accumulated log-evidence.
+void RecomputeValue(FusedAttribute* attribute) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto& [word, evidence] : attribute->log_evidence) {
+    if (evidence > best) best = evidence, attribute->value = word;
+  }
+  double total = 0.0;
+  for (const auto& [word, evidence] : attribute->log_evidence) total += std::exp(evidence - best);
+  attribute->confidence = total > 0 ? 1.0 / total : 0.0;
+}
+
 }  // namespace
 
 BeliefState::BeliefState(BeliefStateOptions options, ExpertReliabilities reliabilities)
@@ -190,7 +209,7 @@ UpdateReport BeliefState::Integrate(std::vector<Observation> observations, const
   UpdateReport report;
   const size_t before = observations.size();
   std::erase_if(observations,
-                [&](const Observation& obs) { return !InActiveRegion(obs.position_W); });
+                [&](const Observation& obs) { return !InActiveRegion(StandingPoint(obs)); });
   report.outside_region = static_cast<int>(before - observations.size());
   report.observations = static_cast<int>(observations.size());
   const int n = static_cast<int>(observations.size());
@@ -277,6 +296,7 @@ UpdateReport BeliefState::Integrate(std::vector<Observation> observations, const
     ReplaceObject(slot, std::move(updated));
   }
   std::vector<int> forget;
+  std::vector<std::string> newly_disappeared;
   for (int slot : missed) {
     if (matched_slots.count(slot)) continue;
     ++report.missed;
@@ -286,9 +306,10 @@ UpdateReport BeliefState::Integrate(std::vector<Observation> observations, const
       forget.push_back(slot);
       continue;
     }
-    if (updated->confirmed && updated->misses >= o.disappear_after) {
+    if (updated->confirmed && !updated->disappeared && updated->misses >= o.disappear_after) {
       updated->disappeared = true;
       ++report.disappeared;
+      newly_disappeared.push_back(updated->id);
     }
     ReplaceObject(slot, std::move(updated));
   }
@@ -307,8 +328,63 @@ UpdateReport BeliefState::Integrate(std::vector<Observation> observations, const
     AddObject(std::move(object));
     ++report.created;
   }
+  report.reidentified += MergeMovedObjects(newly_disappeared);
   Publish(view.stamp_ns);
   return report;
+}
+
+int BeliefState::MergeMovedObjects(const std::vector<std::string>& disappeared_ids) {
+  const IdentityOptions& o = options_.identity;
+  if (o.reappear_window_s <= 0) return 0;
+  const auto window_ns = static_cast<int64_t>(o.reappear_window_s * 1e9);
+  int merged = 0;
+  for (const std::string& id : disappeared_ids) {
+    auto it = slot_of_id_.find(id);
+    if (it == slot_of_id_.end()) continue;
+    const BeliefObject& gone = *objects_[it->second];
+    // The newer object as if observed now: its position, size, colours and fused words.
+    int best_slot = -1;
+    double best_cost = o.reappear_max_cost;
+    for (size_t slot = 0; slot < objects_.size(); ++slot) {
+      const BeliefObject& newer = *objects_[slot];
+      if (newer.disappeared || newer.first_seen_ns <= gone.last_seen_ns ||
+          newer.first_seen_ns - gone.last_seen_ns > window_ns) {
+        continue;
+      }
+      Observation as_seen;
+      as_seen.position_W = newer.position_W;
+      as_seen.extent_m = newer.extent_m;
+      as_seen.histogram = newer.histogram;
+      for (const auto& [type, attribute] : newer.attributes) {
+        as_seen.votes.push_back({type, "belief", attribute.value, attribute.confidence});
+      }
+      const double cost = AppearanceCost(as_seen, gone);
+      if (cost <= best_cost) best_cost = cost, best_slot = static_cast<int>(slot);
+    }
+    if (best_slot < 0) continue;
+    // The vanished object takes over the newer one's state and evidence, and keeps its id.
+    const BeliefObject& newer = *objects_[best_slot];
+    auto moved = std::make_shared<BeliefObject>(newer);
+    moved->id = gone.id;
+    moved->first_seen_ns = gone.first_seen_ns;
+    moved->observations = gone.observations + newer.observations;
+    moved->confirmed = true;
+    for (const auto& [type, attribute] : gone.attributes) {
+      FusedAttribute& sum = moved->attributes[type];
+      if (sum.log_evidence.empty()) {
+        sum = attribute;
+        continue;
+      }
+      for (const auto& [word, evidence] : attribute.log_evidence)
+        sum.log_evidence[word] += evidence;
+      RecomputeValue(&sum);
+    }
+    const std::string newer_id = newer.id;
+    ReplaceObject(slot_of_id_.at(gone.id), std::move(moved));
+    RemoveObject(slot_of_id_.at(newer_id));
+    ++merged;
+  }
+  return merged;
 }
 
 int BeliefState::AddObject(std::shared_ptr<const BeliefObject> object) {

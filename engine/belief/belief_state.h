@@ -100,6 +100,9 @@ class BeliefState {
   bool ExpectedVisible(const BeliefObject& object, const CameraView& view) const;
   bool InActiveRegion(const Eigen::Vector3d& p_W) const;
   std::string RegionOf(const Eigen::Vector3d& p_W) const;
+  /// Gives the ids of newly disappeared objects back to look-alikes first seen just after they
+  /// vanished (reappear_window_s); returns how many were merged.
+  int MergeMovedObjects(const std::vector<std::string>& disappeared_ids);
   void Absorb(const Observation& obs, int64_t stamp_ns, bool jump, BeliefObject* object) const;
   int AddObject(std::shared_ptr<const BeliefObject> object);
   void ReplaceObject(int slot, std::shared_ptr<const BeliefObject> object);

@@ -57,7 +57,7 @@ void LearnFrom(const std::vector<LabelledVotes>& frame_votes, ExpertReliabilitie
 void FusionScorer::Add(const std::vector<LabelledVotes>& frame_votes) {
   for (const LabelledVotes& labelled : frame_votes) {
     ObjectEvidence& evidence = scene_[labelled.truth_label];
-    evidence.truth = labelled.truth;
+    evidence.truth = *labelled.truth;
     std::map<std::string, FusedAttribute> this_frame;
     for (const ExpertVote& vote : labelled.votes) {
       const std::string truth = TrueWordOf(*labelled.truth, vote.type);
@@ -80,7 +80,7 @@ void FusionScorer::Add(const std::vector<LabelledVotes>& frame_votes) {
 void FusionScorer::EndScene() {
   for (const auto& [label, evidence] : scene_) {
     for (const auto& [type, fused] : evidence.fused) {
-      const std::string truth = TrueWordOf(*evidence.truth, type);
+      const std::string truth = TrueWordOf(evidence.truth, type);
       TypeScore& score = scores_[type];
       ++score.fused_per_object.total;
       score.fused_per_object.correct += fused.value == truth;

@@ -24,8 +24,8 @@ std::string TrueWordOf(const GroundTruthObject& object, const std::string& type)
 
 /// The votes of one hypothesis and the ground-truth object most of its pixels show.
 struct LabelledVotes {
-  int truth_label = 0;  // GroundTruthObject::label
-  const GroundTruthObject* truth = nullptr;
+  int truth_label = 0;                       // GroundTruthObject::label
+  const GroundTruthObject* truth = nullptr;  // valid while the frame's ground truth lives
   std::vector<ExpertVote> votes;
 };
 
@@ -63,7 +63,7 @@ class FusionScorer {
 
  private:
   struct ObjectEvidence {
-    const GroundTruthObject* truth = nullptr;
+    GroundTruthObject truth;  // a copy: the frame it came from is gone by EndScene()
     std::map<std::string, FusedAttribute> fused;                         // type -> all experts
     std::map<std::string, std::map<std::string, FusedAttribute>> alone;  // type -> source
   };

@@ -15,6 +15,7 @@ namespace {
 struct PixelStats {
   std::vector<double> histogram;
   Eigen::Vector3d extent_W = Eigen::Vector3d::Zero();
+  double bottom_z_W = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d mean_C = Eigen::Vector3d::Zero();
   bool has_points = false;
 };
@@ -54,6 +55,7 @@ PixelStats StatsOf(const Hypothesis& hypothesis, const Frame& frame, const Organ
     stats.has_points = true;
     stats.mean_C /= points;
     stats.extent_W = hi - lo;
+    stats.bottom_z_W = lo.z();
   }
   return stats;
 }
@@ -82,6 +84,7 @@ std::vector<Observation> ObservationsOf(const Cas& cas) {
       continue;  // nowhere in space: nothing to match it by
     }
     obs.extent_m = stats.extent_W;
+    obs.bottom_z_W = stats.bottom_z_W;
     if (const auto* histogram = hypothesis.Get<ColorHistogram>();
         histogram != nullptr && !histogram->bins.empty()) {
       obs.histogram = histogram->bins;

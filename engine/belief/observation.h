@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct Observation {
   Eigen::Vector3d position_W = Eigen::Vector3d::Zero();
   /// Extent along the world axes (metres) of the hypothesis's 3D points.
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
+  /// Height (world z, metres) of the hypothesis's lowest 3D point; NaN when unknown. The region
+  /// of interest is judged at the object's centre but at this height: where it stands, so that a
+  /// held object above a region is not in it (its Geometry box reaches down to the support).
+  double bottom_z_W = std::numeric_limits<double>::quiet_NaN();
   /// Normalised colour histogram (the ColorHistogram annotation when present, else a coarse RGB
   /// histogram of the hypothesis's pixels); sums to 1.
   std::vector<double> histogram;

@@ -152,6 +152,36 @@ TEST(BeliefState, DifferentLookingObjectAtAVanishedPlaceIsNew) {
   EXPECT_EQ(other.created, 1);
 }
 
+// A picked object seen at its new place before its old place was seen empty: once the old
+// place has been seen empty long enough, the new object gives its id back to the old one.
+// `delay_s` is how long after it was last seen at the old place it shows up at the new one.
+std::vector<std::string> IdsAfterAMoveSeenEarly(int delay_s) {
+  auto state = Make();
+  for (int f = 0; f < 4; ++f) state->Integrate({Obs(0, {0, 0, 0}, 3)}, ViewAt(f * kSecond));
+  const int start = 3 + delay_s;
+  // The camera looks elsewhere (the old place unseen) while the object is seen at (0.5, 0, 0).
+  for (int f = start; f < start + 3; ++f) {
+    state->Integrate({Obs(0, {0.5, 0, 0}, 3)}, ViewAt(f * kSecond, 5.0));
+  }
+  for (int f = start + 3; f < start + 7; ++f) {
+    state->Integrate({Obs(0, {0.5, 0, 0}, 3)}, ViewAt(f * kSecond));
+  }
+  std::vector<std::string> ids;
+  for (const auto& object : state->Snapshot()->Confirmed()) {
+    ids.push_back(object->id +
+                  (object->disappeared
+                       ? " gone"
+                       : " at " + std::to_string(object->position_W.x()).substr(0, 3)));
+  }
+  return ids;
+}
+
+TEST(BeliefState, AMovedObjectSeenBeforeItsOldPlaceWasEmptyKeepsItsId) {
+  EXPECT_EQ(IdsAfterAMoveSeenEarly(1), std::vector<std::string>({"obj-1 at 0.5"}));
+  // Seen at the new place long after it vanished (beyond reappear_window_s): another object.
+  EXPECT_EQ(IdsAfterAMoveSeenEarly(5), std::vector<std::string>({"obj-1 gone", "obj-2 at 0.5"}));
+}
+
 TEST(BeliefState, SnapshotsAreImmutable) {
   auto state = Make();
   state->Integrate({Obs(0, {0, 0, 0}, 3)}, ViewAt(0));
