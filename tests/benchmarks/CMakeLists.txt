@@ -43,3 +43,12 @@ target_link_libraries(belief_consumers_bench PRIVATE sherlock::belief benchmark:
 add_executable(kb_bench kb_bench.cc)
 sherlock_warnings(kb_bench)
 target_link_libraries(kb_bench PRIVATE sherlock::kb sherlock::annotators benchmark::benchmark)
+
+# sherlockd's acceptance figures against same-run baselines (ddsperf round trip, /bin/true start):
+# detect latency, one-shot CLI, 8-client throughput, RSS at 30 Hz VGA:
+#   service_bench [latency] [cli] [throughput] [rss]
+add_executable(service_bench service_bench.cc)
+sherlock_warnings(service_bench)
+target_link_libraries(service_bench PRIVATE sherlock::client sherlock::dds Threads::Threads)
+target_compile_definitions(service_bench PRIVATE SHERLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(service_bench sherlockd sherlock)
