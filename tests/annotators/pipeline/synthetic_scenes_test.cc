@@ -12,6 +12,7 @@
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
 #include "engine/pipeline/executor.h"
+#include "engine/pipeline/pipeline_spec.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/renderer.h"
 
@@ -160,6 +161,37 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
   EXPECT_GE(static_cast<double>(tally.color) / tally.matched, 0.98);
   EXPECT_GE(static_cast<double>(tally.shape) / tally.matched, 0.88);
   EXPECT_GE(static_cast<double>(tally.size) / tally.matched, 0.87);
+}
+
+// The built-in breakfast scene with its own semantic map (config/maps/breakfast.yaml): every
+// hypothesis of an object standing on the counter is on the counter top.
+TEST(SyntheticScenes, BreakfastObjectsAreOnTheCounterTop) {
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  bool found = false;
+  for (StepSpec& step : spec->steps) {
+    if (step.annotator != "Location") continue;
+    step.params["map"] = std::string("maps/breakfast.yaml");
+    found = true;
+  }
+  ASSERT_TRUE(found) << "the continuous pipeline has no Location step";
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  auto scene = LoadBuiltinScene("breakfast");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  auto frame = std::make_shared<const Frame>(
+      SceneRenderer::Render(*scene, scene->DefaultCameraPose(), 9001));
+  Cas cas(frame);
+  const FrameReport report = Executor().Run(*pipeline, cas);
+  ASSERT_TRUE(report.ok()) << report.FirstError();
+  ASSERT_GE(cas.hypotheses().size(), 4u);
+  for (const Hypothesis& hyp : cas.hypotheses()) {
+    const auto* location = hyp.Get<Location>();
+    ASSERT_NE(location, nullptr) << "a hypothesis has no Location";
+    EXPECT_EQ(location->region, "counter_top");
+    EXPECT_EQ(location->relation, "on");
+  }
 }
 
 }  // namespace
