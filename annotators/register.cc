@@ -6,6 +6,7 @@
 #include "annotators/annotation/geometry_annotator.h"
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
+#include "annotators/experts/box_grasp_points.h"
 #include "annotators/experts/container_opening.h"
 #include "annotators/experts/handle_detector.h"
 #include "annotators/experts/sac_model_fitter.h"
@@ -39,6 +40,7 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<SacModelFitterAnnotator>();
   registry.Register<ContainerOpeningAnnotator>();
   registry.Register<HandleDetectorAnnotator>();
+  registry.Register<BoxGraspPointsAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -53,6 +53,12 @@ std::vector<CandidateObject> CandidatesFromCas(const Cas& cas) {
         c.X_WO = *X_WC * X_CO;
       }
     }
+    // A fitted cylinder measures the volume better than the box; its inner volume is the
+    // capacity of a container (expert_knowledge.ttl).
+    if (const auto* fit = h.Get<ModelFit>()) {
+      c.quantities["volume"] = fit->volume_m3;
+      if (fit->model == "cylinder") c.quantities["capacity"] = fit->volume_m3;
+    }
     if (const auto* pose = h.Get<Pose>()) {
       if (pose->has_world) {
         c.X_WO = pose->X_WO;

@@ -15,7 +15,9 @@ const AttributeBinding* FindAttributeBinding(std::string_view attribute) {
       {"height", {K::kPerceived, "Geometry"}},
       {"depth", {K::kPerceived, "Geometry"}},
       {"volume", {K::kPerceived, "Geometry"}},
-      {"capacity", {K::kPerceived, "Geometry"}},
+      // A container's capacity is the volume of its fitted cylinder (expert_knowledge.ttl).
+      {"capacity", {K::kPerceived, "ModelFit"}},
+      {"opening", {K::kPerceived, "Opening"}},
       {"logo", {K::kPerceived, "Logo"}},
       {"text", {K::kPerceived, "Text"}},
       {"obj-part", {K::kPerceived, "Detection"}},

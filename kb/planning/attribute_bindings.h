@@ -17,10 +17,10 @@ struct AttributeBinding {
 };
 
 /// The binding of `attribute`; nullptr when Sherlock has no way to perceive it. The table: color
-/// SemanticColor, shape Shape, size SemanticSize, pose Pose, width/height/depth/volume/capacity
-/// Geometry, location Location (relation), logo Logo, text Text, obj-part Detection, cad-model
-/// CadModel, grasp-points GraspPoints, type/class (class), part-of and contains (relations on
-/// Geometry), category Location.
+/// SemanticColor, shape Shape, size SemanticSize, pose Pose, width/height/depth/volume
+/// Geometry, capacity ModelFit, opening Opening, location Location (relation), logo Logo, text
+/// Text, obj-part Detection, cad-model CadModel, grasp-points GraspPoints, type/class (class),
+/// part-of and contains (relations on Geometry), category Location.
 const AttributeBinding* FindAttributeBinding(std::string_view attribute);
 
 }  // namespace sherlock::kb

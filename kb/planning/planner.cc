@@ -8,6 +8,7 @@
 #include "engine/query/keywords.h"
 #include "engine/query/printer.h"
 #include "kb/planning/attribute_bindings.h"
+#include "kb/planning/expert_rules.h"
 
 namespace sherlock::kb {
 namespace {
@@ -36,7 +37,7 @@ std::string Join(const std::vector<std::string>& items, const char* separator = 
 class PlanBuilder {
  public:
   PlanBuilder(const Planner& planner, const BelievedObjects* beliefs)
-      : p_(planner), beliefs_(beliefs) {}
+      : p_(planner), beliefs_(beliefs), rules_(ExpertRules(planner.kb_, planner.registry_)) {}
 
   Status Start(const PipelineSpec& continuous) {
     for (const StepSpec& step : continuous.steps) {
@@ -68,11 +69,59 @@ class PlanBuilder {
   }
 
   Status Keyword(const std::string& keyword) {
+    if (auto refused = OutOfScopeFor(p_.kb_, keyword, "")) return Refuse(":" + keyword, *refused);
     const AttributeBinding* binding = FindAttributeBinding(keyword);
     if (binding == nullptr || binding->annotation_type.empty()) {
+      if (auto refused = OutOfScopeFor(p_.kb_, "", keyword)) {
+        return Refuse(":" + keyword, *refused);
+      }
       return FailedPrecondition("no annotator can perceive :" + keyword);
     }
-    return Serve({binding->annotation_type, false, keyword, "", "asked for: :" + keyword, true});
+    return WithOutOfScope(keyword, Serve({binding->annotation_type, false, keyword, "",
+                                          "asked for: :" + keyword, true}));
+  }
+
+  // Inspect: from the class (and shape) of the believed object and the keyword asked, the expert
+  // the knowledge base names for it (expert_knowledge.ttl); the keyword's general producer when
+  // no rule applies.
+  Status InspectKeyword(const std::string& keyword, const std::string& id,
+                        const InspectedObject& object) {
+    std::vector<std::string> serving;
+    for (const ExpertRule& rule : rules_) {
+      if (std::find(rule.serves.begin(), rule.serves.end(), keyword) == rule.serves.end()) continue;
+      std::string why;
+      if (!RuleApplies(p_.kb_, rule, object, &why)) {
+        serving.push_back(rule.annotator);
+        continue;
+      }
+      const AnnotatorDescriptor* d = p_.registry_.Find(rule.annotator);
+      if (d == nullptr) continue;
+      return Add(*d, "inspect :" + keyword + " of #" + id + (why.empty() ? "" : " (" + why + ")"));
+    }
+    if (!serving.empty()) {
+      plan_.notes.push_back(":" + keyword + " of #" + id + ": " + Join(serving) +
+                            " not planned (the knowledge base does not apply " +
+                            (serving.size() == 1 ? "it" : "them") + " to " +
+                            (object.cls ? p_.kb_.ontology().Class(*object.cls).local_name
+                                        : std::string("an object of unknown class")) +
+                            ")");
+    }
+    return Keyword(keyword);
+  }
+
+  Status Refuse(const std::string& asked, const OutOfScopeExpert& expert) const {
+    return FailedPrecondition(asked + " asks for " + expert.name +
+                              ", which Sherlock refuses: " + expert.refusal);
+  }
+
+  // A failed attribute that only an out-of-scope expert would perceive says so.
+  Status WithOutOfScope(const std::string& attribute, Status status) const {
+    if (status.ok() || status.code() != StatusCode::kFailedPrecondition) return status;
+    if (auto refused = OutOfScopeFor(p_.kb_, "", attribute)) {
+      return FailedPrecondition(status.message() + "; only " + refused->name +
+                                " would perceive it: " + refused->refusal);
+    }
+    return status;
   }
 
   Status Finish() {
@@ -109,6 +158,10 @@ class PlanBuilder {
   Status Attribute(const query::Attribute& attribute, const std::string& context) {
     const std::string printed = query::Print(attribute);
     const std::string reason = "asked for: " + printed + context;
+    if (auto refused = OutOfScopeFor(p_.kb_, query::WordOf(attribute.value), "")) {
+      return Refuse(printed, *refused);
+    }
+    if (auto refused = OutOfScopeFor(p_.kb_, attribute.name, "")) return Refuse(printed, *refused);
     const AttributeBinding* binding = FindAttributeBinding(attribute.name);
     if (binding == nullptr) {
       return FailedPrecondition("no annotator can perceive the attribute '" + attribute.name +
@@ -125,8 +178,9 @@ class PlanBuilder {
       case AttributeBinding::Kind::kRelation:
         return Relation(attribute, *binding, reason);
       case AttributeBinding::Kind::kPerceived:
-        return Serve({binding->annotation_type, false, attribute.name,
-                      query::WordOf(attribute.value), reason, true});
+        return WithOutOfScope(attribute.name,
+                              Serve({binding->annotation_type, false, attribute.name,
+                                     query::WordOf(attribute.value), reason, true}));
     }
     return Status::Ok();
   }
@@ -173,6 +227,19 @@ class PlanBuilder {
       }
     }
     for (const auto& [fact, classes] : facts) asked_values_.insert(fact);
+    // Experts that recognise objects of the class (or of a class below it) by themselves: a
+    // Classification domain naming it (HandleDetector: Handle).
+    for (const AnnotatorDescriptor* d : p_.registry_.Descriptors()) {
+      const OutputSpec* out = d->Output("Classification");
+      if (out == nullptr) continue;
+      for (const std::string& value : out->domain) {
+        auto recognised = p_.kb_.FindClass(value);
+        if (!recognised.ok() || !p_.kb_.IsSubClassOf(*recognised, *cls)) continue;
+        SHERLOCK_RETURN_IF_ERROR(
+            Add(*d, d->name + " recognises " + value + ", from " + asked + context));
+        break;
+      }
+    }
     for (const auto& [fact, classes] : facts) {
       const std::string reason = "visual property (" + fact.first + " " + fact.second + ") of " +
                                  Join(classes) + ", from " + asked + context;
@@ -420,6 +487,7 @@ class PlanBuilder {
 
   const Planner& p_;
   const BelievedObjects* beliefs_;
+  std::vector<ExpertRule> rules_;
   std::vector<Entry> order_;
   std::vector<std::string> chain_;  // annotators being added, for cycle detection
   std::vector<ClassId> asked_classes_;
@@ -452,8 +520,24 @@ Result<Plan> Planner::PlanQuery(const query::Query& query, const PipelineSpec& c
   const auto& inspect = std::get<query::InspectQuery>(query.body);
   PlanBuilder builder(*this, beliefs);
   SHERLOCK_RETURN_IF_ERROR(builder.Start(continuous));
-  for (const query::Keyword& k : inspect.keywords)
-    SHERLOCK_RETURN_IF_ERROR(builder.Keyword(k.name));
+  // The inspected object as the belief state knows it: its class and perceived shape.
+  InspectedObject object;
+  if (beliefs != nullptr) {
+    for (const CandidateObject& o : beliefs->Objects()) {
+      if (o.id != inspect.object_id && o.id != "#" + inspect.object_id) continue;
+      if (!o.class_name.empty()) {
+        auto cls = kb_.FindClass(o.class_name);
+        if (cls.ok()) object.cls = *cls;
+      }
+      if (const auto it = o.symbols.find("shape"); it != o.symbols.end()) {
+        for (const ScoredValue& v : it->second) object.shapes.push_back(v.value);
+      }
+      break;
+    }
+  }
+  for (const query::Keyword& k : inspect.keywords) {
+    SHERLOCK_RETURN_IF_ERROR(builder.InspectKeyword(k.name, inspect.object_id, object));
+  }
   SHERLOCK_RETURN_IF_ERROR(builder.Finish());
   return builder.TakePlan();
 }

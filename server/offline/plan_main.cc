@@ -29,7 +29,26 @@ int main(int argc, char** argv) {
                  "the pipeline to start from (config/pipelines name or file; 'empty' for none)")
       ->capture_default_str();
   app.add_option("--kb", extra_files, "extra ontology files (OWL RDF/XML or Turtle)");
+  std::vector<std::string> objects;
+  app.add_option("--object", objects,
+                 "a believed object ID=Class[:shape] (repeatable), e.g. cup-1=Cup for "
+                 "\"(inspect #cup-1 :grasp-points)\"");
   CLI11_PARSE(app, argc, argv);
+  std::vector<kb::CandidateObject> believed;
+  for (const std::string& o : objects) {
+    const size_t eq = o.find('='), colon = o.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || eq == 0 || eq + 1 == o.size()) {
+      std::fprintf(stderr, "sherlock plan: --object '%s': expected ID=Class[:shape]\n", o.c_str());
+      return 2;
+    }
+    kb::CandidateObject c;
+    c.id = o.substr(0, eq);
+    c.class_name =
+        o.substr(eq + 1, colon == std::string::npos ? std::string::npos : colon - eq - 1);
+    if (colon != std::string::npos) c.symbols["shape"] = {{o.substr(colon + 1), 1.0}};
+    believed.push_back(std::move(c));
+  }
+  const kb::VectorBelievedObjects beliefs(believed);
 
   auto query = query::Parse(text);
   if (!query.ok()) {
@@ -62,7 +81,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "warning: %s\n", warning.c_str());
   }
   const kb::Planner planner(BuiltinRegistry(), *kb, *robot);
-  auto plan = planner.PlanQuery(*query, continuous);
+  auto plan = planner.PlanQuery(*query, continuous, &beliefs);
   if (!plan.ok()) {
     std::fprintf(stderr, "sherlock plan: cannot plan: %s\n", plan.status().message().c_str());
     return 1;

@@ -93,7 +93,8 @@ TEST(PlannerTest, LogoIsRefusedByName) {
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.status().message(),
             "no annotator produces Logo, so (logo Mondamin) cannot be perceived (asked for: "
-            "(logo Mondamin))");
+            "(logo Mondamin)); only Goggles would perceive it: Goggles (a web service: text, "
+            "logos, barcodes) is out of scope: Sherlock calls no web services");
 }
 
 TEST(PlannerTest, ValueOutsideEveryDomainIsRefused) {

@@ -1,0 +1,190 @@
+// Inspect planning and the experts' knowledge (kb/ontologies/expert_knowledge.ttl): each query
+// gets exactly the experts it needs, chosen from the class of the believed object and the
+// attributes asked; out-of-scope experts are refused by name. Also through `sherlock plan`.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "annotators/register.h"
+#include "engine/query/parser.h"
+#include "kb/planning/planner.h"
+#include "tests/integration/daemon_process.h"
+
+namespace sherlock::kb {
+namespace {
+
+using ::testing::Contains;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::vector<std::string> kExperts = {"SacModelFitter", "ContainerOpening", "HandleDetector",
+                                           "BoxGraspPoints"};
+
+const KnowledgeBase& Kb() {
+  static const KnowledgeBase* kb = [] {
+    auto loaded = KnowledgeBase::Load(&BuiltinRegistry());
+    EXPECT_TRUE(loaded.ok()) << loaded.status();
+    return new KnowledgeBase(std::move(loaded).value());
+  }();
+  return *kb;
+}
+
+PipelineSpec Continuous() {
+  auto spec = LoadPipelineSpec(SHERLOCK_SOURCE_DIR "/config/pipelines/continuous.yaml");
+  EXPECT_TRUE(spec.ok()) << spec.status();
+  return spec.ok() ? *spec : PipelineSpec{};
+}
+
+Result<Plan> PlanFor(const std::string& text, std::vector<CandidateObject> objects = {}) {
+  auto q = query::Parse(text);
+  EXPECT_TRUE(q.ok()) << q.status();
+  if (!q.ok()) return q.status();
+  auto robot = LoadRobotDescription(SHERLOCK_SOURCE_DIR "/config/robots/pr2.yaml");
+  EXPECT_TRUE(robot.ok()) << robot.status();
+  Planner planner(BuiltinRegistry(), Kb(), *robot);
+  const VectorBelievedObjects beliefs(std::move(objects));
+  return planner.PlanQuery(*q, Continuous(), &beliefs);
+}
+
+CandidateObject Object(const std::string& id, const std::string& cls,
+                       const std::string& shape = "") {
+  CandidateObject c;
+  c.id = id;
+  c.class_name = cls;
+  if (!shape.empty()) c.symbols["shape"] = {{shape, 1.0}};
+  return c;
+}
+
+// The experts (of kExperts) a plan runs, in plan order.
+std::vector<std::string> ExpertsIn(const Plan& plan) {
+  std::vector<std::string> out;
+  for (const std::string& name : plan.AnnotatorNames()) {
+    if (std::find(kExperts.begin(), kExperts.end(), name) != kExperts.end()) out.push_back(name);
+  }
+  return out;
+}
+
+using Names = std::vector<std::string>;
+
+TEST(ExpertPlanning, ContinuousQueriesRunNoExperts) {
+  for (const char* q : {"(detect (an object (color red)))", "(detect (an object (shape round)))",
+                        "(detect (an object (type 'Food')))", "(inspect #cup-1 :pose)"}) {
+    auto plan = PlanFor(q, {Object("cup-1", "Cup")});
+    ASSERT_TRUE(plan.ok()) << q << ": " << plan.status();
+    EXPECT_EQ(ExpertsIn(*plan), Names{}) << q;
+  }
+}
+
+TEST(ExpertPlanning, CapacityPlansTheCylinderFitter) {
+  auto plan = PlanFor("(detect (an object (capacity (>= 2 l))))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(ExpertsIn(*plan), Names{"SacModelFitter"});
+}
+
+TEST(ExpertPlanning, VolumeOfACylindricalContainer) {
+  // A bottle is a container whose class is cylindrical: the cylinder fitter.
+  auto bottle = PlanFor("(inspect #b-1 :volume)", {Object("b-1", "Bottle")});
+  ASSERT_TRUE(bottle.ok()) << bottle.status();
+  EXPECT_EQ(ExpertsIn(*bottle), Names{"SacModelFitter"});
+  EXPECT_THAT(bottle->Format(), HasSubstr("inspect :volume of #b-1 (Bottle is a Container, its "
+                                          "class's shape is cylinder)"));
+  // A pot has no shape in the knowledge base; perceived as a cylinder it qualifies too.
+  auto pot = PlanFor("(inspect #p-1 :volume)", {Object("p-1", "Pot", "cylinder")});
+  ASSERT_TRUE(pot.ok()) << pot.status();
+  EXPECT_EQ(ExpertsIn(*pot), Names{"SacModelFitter"});
+  // A cereal box's volume is its bounding box's: no fitter, and the plan says why.
+  auto box = PlanFor("(inspect #c-1 :volume)", {Object("c-1", "KnusperHonig")});
+  ASSERT_TRUE(box.ok()) << box.status();
+  EXPECT_EQ(ExpertsIn(*box), Names{});
+  EXPECT_THAT(box->Format(), HasSubstr("SacModelFitter not planned"));
+}
+
+TEST(ExpertPlanning, OpeningOfAContainer) {
+  auto plan = PlanFor("(inspect #b-1 :opening)", {Object("b-1", "ReagentBottle")});
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(ExpertsIn(*plan), (Names{"SacModelFitter", "ContainerOpening"}));
+}
+
+TEST(ExpertPlanning, GraspPointsByClass) {
+  auto cup = PlanFor("(inspect #cup-1 :grasp-points)", {Object("cup-1", "Mug")});
+  ASSERT_TRUE(cup.ok()) << cup.status();
+  EXPECT_EQ(ExpertsIn(*cup), Names{"HandleDetector"});
+  auto box = PlanFor("(inspect #box-1 :grasp-points)", {Object("box-1", "CerealBox")});
+  ASSERT_TRUE(box.ok()) << box.status();
+  EXPECT_EQ(ExpertsIn(*box), Names{"BoxGraspPoints"});
+  // Pose and grasp points of a cup together: still only the handle detector.
+  auto both = PlanFor("(inspect #cup-1 :pose :grasp-points)", {Object("cup-1", "Cup")});
+  ASSERT_TRUE(both.ok()) << both.status();
+  EXPECT_EQ(ExpertsIn(*both), Names{"HandleDetector"});
+}
+
+TEST(ExpertPlanning, HandlesByType) {
+  auto plan = PlanFor("(detect (an object (type 'Handle') (part-of (an object (type 'Drawer')))))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(ExpertsIn(*plan), Names{"HandleDetector"});
+  EXPECT_THAT(plan->Format(), HasSubstr("HandleDetector recognises Handle"));
+}
+
+TEST(ExpertPlanning, OutOfScopeExpertsRefusedByName) {
+  auto logo = PlanFor("(detect (an object (logo Mondamin)))");
+  ASSERT_FALSE(logo.ok());
+  EXPECT_THAT(logo.status().message(), HasSubstr("only Goggles would perceive it"));
+  auto simtrack = PlanFor("(inspect #cup-1 :cad-model)", {Object("cup-1", "Cup")});
+  ASSERT_FALSE(simtrack.ok());
+  EXPECT_THAT(simtrack.status().message(), HasSubstr("SimTrack"));
+  auto caffe = PlanFor("(detect (an object (descriptor Caffe)))");
+  ASSERT_FALSE(caffe.ok());
+  EXPECT_EQ(caffe.status().message(),
+            "(descriptor Caffe) asks for DeepNetworkFeatures, which Sherlock refuses: "
+            "deep-network features (the paper's CaffeAnnotator) are out of scope");
+  auto goggles = PlanFor("(detect (an object (text Goggles)))");
+  ASSERT_FALSE(goggles.ok());
+  EXPECT_THAT(goggles.status().message(), HasSubstr("asks for Goggles"));
+}
+
+TEST(ExpertPlanning, Deterministic) {
+  const std::vector<CandidateObject> objects = {Object("b-1", "Bottle")};
+  auto a = PlanFor("(inspect #b-1 :opening :volume :grasp-points)", objects);
+  auto b = PlanFor("(inspect #b-1 :opening :volume :grasp-points)", objects);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->Format(), b->Format());
+}
+
+// `sherlock plan` prints the plan: each query shows only the experts it needs.
+TEST(ExpertPlanning, SherlockPlanShowsOnlyTheExpertsNeeded) {
+  struct Case {
+    std::vector<std::string> args;
+    Names experts;
+  };
+  const std::vector<Case> cases = {
+      {{"(detect (an object (color green)))"}, {}},
+      {{"(detect (an object (capacity (>= 2 l))))"}, {"SacModelFitter"}},
+      {{"(inspect #cup-1 :grasp-points)", "--object", "cup-1=Cup"}, {"HandleDetector"}},
+      {{"(inspect #box-1 :grasp-points)", "--object", "box-1=CerealBox"}, {"BoxGraspPoints"}},
+      {{"(inspect #b-1 :opening)", "--object", "b-1=Bottle"},
+       {"SacModelFitter", "ContainerOpening"}},
+      {{"(detect (an object (type 'Handle')))"}, {"HandleDetector"}},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> argv = {testing::BinaryPath("sherlock"), "plan"};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    std::string out;
+    ASSERT_EQ(testing::RunCommand(argv, out), 0) << c.args[0] << "\n" << out;
+    for (const std::string& expert : kExperts) {
+      const bool wanted = std::find(c.experts.begin(), c.experts.end(), expert) != c.experts.end();
+      // Steps print as "  N. Name  (reason)".
+      EXPECT_EQ(out.find(". " + expert + " ") != std::string::npos, wanted)
+          << c.args[0] << ": " << expert << "\n"
+          << out;
+    }
+  }
+  std::string out;
+  EXPECT_EQ(
+      testing::RunCommand(
+          {testing::BinaryPath("sherlock"), "plan", "(detect (an object (logo Mondamin)))"}, out),
+      1);
+  EXPECT_THAT(out, HasSubstr("Goggles"));
+}
+
+}  // namespace
+}  // namespace sherlock::kb
