@@ -262,7 +262,8 @@ void Throughput(int domain) {
   constexpr int kClients = 8, kInFlight = 16;
   std::vector<std::unique_ptr<sherlock::client::Client>> clients;
   for (int i = 0; i < kClients; ++i) clients.push_back(ConnectWarm(domain));
-  PrintHealth(*clients[0], "before c");
+  std::this_thread::sleep_for(4s);  // Status measures the rate over the last 3 s
+  PrintHealth(*clients[0], "before c (last 3 s)");
   std::atomic<bool> stop{false};
   std::atomic<long> ok{0}, failed{0};
   std::mutex mu;
