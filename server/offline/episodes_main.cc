@@ -17,11 +17,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Rebuild the paper's pick-and-place episodes table for Sherlock"};
   app.name("sherlock episodes");
   std::string pipeline_name = "continuous";
-  uint64_t seed = 101;  // seeds up to 100 are for tuning
+  // Tuning looked at seeds 1-101 and 2001; 3001 and above are held out.
+  uint64_t seed = 3001;
   double rate_hz = 10.0;
   app.add_option("--pipeline", pipeline_name, "pipeline name in config/pipelines, or a file")
       ->capture_default_str();
-  app.add_option("--seed", seed, "scene seed (seeds below 101 were used for tuning)")
+  app.add_option("--seed", seed,
+                 "scene seed (1-101 and 2001 were used for tuning; 3001 and up are held out)")
       ->capture_default_str();
   app.add_option("--rate", rate_hz, "frame rate in Hz")->capture_default_str();
   bool explain = false;

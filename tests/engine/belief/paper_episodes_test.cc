@@ -9,15 +9,15 @@
 namespace sherlock {
 namespace {
 
-// CI's reduced run of `sherlock episodes`: the 9-object episode at 2 Hz on a held-out seed,
-// through the default continuous pipeline.
+// CI's reduced run of `sherlock episodes`: the 9-object episode at 2 Hz on a held-out seed (3001:
+// tuning used 1-101 and 2001), through the default continuous pipeline.
 TEST(PaperEpisodes, NineObjectsAtAReducedRateGiveTheTrueCountWithFilters) {
   auto spec =
       LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   ASSERT_TRUE(spec.ok()) << spec.status();
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  auto scene = MakePaperEpisodeScene(PaperEpisodes()[0], 101, 2.0);
+  auto scene = MakePaperEpisodeScene(PaperEpisodes()[0], 3001, 2.0);
   ASSERT_TRUE(scene.ok()) << scene.status();
   BeliefStateOptions on;
   on.regions = PaperEpisodeRegions();
