@@ -66,6 +66,12 @@ Result<Entity> CreateParticipant(uint32_t domain_id, const std::string& config_x
   if (participant < 0) {
     return FromDds(participant, "create DDS participant on domain " + std::to_string(domain_id));
   }
+  // At exit, stop DDS before OpenSSL's own exit handler frees its locks: with DDS Security on,
+  // Cyclone's threads otherwise encrypt a last heartbeat with a freed OpenSSL (a SIGSEGV in 1
+  // of 4 CLI runs, found by tests/deploy/security_test). atexit handlers run last-registered
+  // first, and OpenSSL registered its handler while the first participant loaded the plugins.
+  static std::once_flag at_exit;
+  std::call_once(at_exit, [] { std::atexit([] { dds_delete(DDS_CYCLONEDDS_HANDLE); }); });
   return Entity(participant);
 }
 

@@ -35,9 +35,9 @@ std::pair<std::string, std::string> SplitVolume(const std::string& entry) {
   const size_t after_source = entry.rfind("${", 0) == 0 ? entry.find('}') + 1 : 0;
   const size_t colon = entry.find(':', after_source);
   const size_t second = entry.find(':', colon + 1);
-  return {entry.substr(0, colon), entry.substr(colon + 1, second == std::string::npos
-                                                              ? std::string::npos
-                                                              : second - colon - 1)};
+  return {entry.substr(0, colon),
+          entry.substr(colon + 1,
+                       second == std::string::npos ? std::string::npos : second - colon - 1)};
 }
 
 TEST(DeployFilesTest, TheComposeFileIsWellFormedAndNamesWhatExists) {

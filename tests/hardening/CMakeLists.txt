@@ -1,0 +1,10 @@
+# Hardening: faults the daemon must survive (crashes and hangs under supervision).
+sherlock_test(supervisor_test SOURCES ../integration/daemon_process.cc supervisor_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(supervisor_test sherlockd)
+sherlock_test(flood_test SOURCES ../integration/daemon_process.cc flood_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(flood_test sherlockd)
+sherlock_test(disk_full_test SOURCES ../integration/daemon_process.cc disk_full_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(disk_full_test sherlockd)
