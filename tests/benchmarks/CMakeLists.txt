@@ -52,3 +52,11 @@ sherlock_warnings(service_bench)
 target_link_libraries(service_bench PRIVATE sherlock::client sherlock::dds Threads::Threads)
 target_compile_definitions(service_bench PRIVATE SHERLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(service_bench sherlockd sherlock)
+
+# Soak: continuous pipeline + steady query load; RSS, loop rate and query latency per minute:
+#   soak_bench [--minutes 3] [--sample-s 60] [--qps 5]     an hour: --minutes 60
+add_executable(soak_bench soak_bench.cc)
+sherlock_warnings(soak_bench)
+target_link_libraries(soak_bench PRIVATE sherlock::client Threads::Threads)
+target_compile_definitions(soak_bench PRIVATE SHERLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(soak_bench sherlockd)
