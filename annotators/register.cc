@@ -10,6 +10,7 @@
 #include "annotators/experts/container_opening.h"
 #include "annotators/experts/handle_detector.h"
 #include "annotators/experts/sac_model_fitter.h"
+#include "annotators/experts/transparent_objects.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
@@ -41,6 +42,7 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<ContainerOpeningAnnotator>();
   registry.Register<HandleDetectorAnnotator>();
   registry.Register<BoxGraspPointsAnnotator>();
+  registry.Register<TransparentObjectsAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 const std::vector<std::string> kExperts = {"SacModelFitter", "ContainerOpening", "HandleDetector",
-                                           "BoxGraspPoints"};
+                                           "BoxGraspPoints", "TransparentObjects"};
 
 const KnowledgeBase& Kb() {
   static const KnowledgeBase* kb = [] {
@@ -125,6 +125,12 @@ TEST(ExpertPlanning, HandlesByType) {
   EXPECT_THAT(plan->Format(), HasSubstr("HandleDetector recognises Handle"));
 }
 
+TEST(ExpertPlanning, GlassesByType) {
+  auto plan = PlanFor("(detect (an object (type 'Glass')))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(ExpertsIn(*plan), Names{"TransparentObjects"});
+}
+
 TEST(ExpertPlanning, OutOfScopeExpertsRefusedByName) {
   auto logo = PlanFor("(detect (an object (logo Mondamin)))");
   ASSERT_FALSE(logo.ok());
@@ -164,6 +170,7 @@ TEST(ExpertPlanning, SherlockPlanShowsOnlyTheExpertsNeeded) {
       {{"(inspect #b-1 :opening)", "--object", "b-1=Bottle"},
        {"SacModelFitter", "ContainerOpening"}},
       {{"(detect (an object (type 'Handle')))"}, {"HandleDetector"}},
+      {{"(detect (an object (type 'Glass')))"}, {"TransparentObjects"}},
   };
   for (const Case& c : cases) {
     std::vector<std::string> argv = {testing::BinaryPath("sherlock"), "plan"};
