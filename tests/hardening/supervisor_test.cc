@@ -87,9 +87,12 @@ std::set<std::string> WaitForObjects(int domain, std::chrono::seconds limit) {
 void ExpectRestartWithBeliefState(const std::string& mode, const std::string& supervisor_says) {
   const Setup s = MakeSetup(mode);
   const int domain = TestDomain();
-  ChildProcess daemon({BinaryPath("sherlockd"), "--supervise", "--enable-test-faults",
-                       "--hang-timeout-ms", "5000", "--config", s.config, "--domain",
-                       std::to_string(domain)});
+  ChildProcess daemon(
+      {BinaryPath("sherlockd"), "--supervise", "--enable-test-faults", "--hang-timeout-ms", "5000",
+       "--config", s.config, "--domain", std::to_string(domain)},
+      // Under ASan the child's SIGSEGV must stay a signal (ASan would turn it
+      // into exit code 1); release builds ignore the variable.
+      {"ASAN_OPTIONS=handle_segv=0"});
   const std::set<std::string> before = WaitForObjects(domain, 90s);
   ASSERT_FALSE(before.empty()) << daemon.Output();
   std::this_thread::sleep_for(1s);  // a few more frames, every change made durable
