@@ -49,3 +49,8 @@ sherlock_helper(episodes offline/episodes_main.cc)
 target_link_libraries(sherlock-episodes PRIVATE sherlock::belief)
 sherlock_helper(fusion offline/fusion_main.cc)
 target_link_libraries(sherlock-fusion PRIVATE sherlock::belief)
+# sherlock record / replay: the Frame topic to and from a recording file.
+sherlock_helper(record daemon/record_main.cc)
+target_link_libraries(sherlock-record PRIVATE sherlock::daemon)
+sherlock_helper(replay daemon/replay_main.cc)
+target_link_libraries(sherlock-replay PRIVATE sherlock::daemon)

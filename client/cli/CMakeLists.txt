@@ -5,7 +5,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/parse_command.cc)
   target_link_libraries(sherlock_cli_parse PUBLIC sherlock::query PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
-add_executable(sherlock main.cc dispatch.cc query_command.cc)
+add_executable(sherlock main.cc dispatch.cc query_command.cc world_commands.cc
+                        task_commands.cc)
 sherlock_warnings(sherlock)
 target_link_libraries(sherlock PRIVATE sherlock::client CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sherlock_cli_parse)

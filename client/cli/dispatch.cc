@@ -21,6 +21,8 @@ const std::vector<HelperCommand>& HelperCommands() {
       {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
       {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
       {"analyze", "run a pipeline in-process on one input and print its hypotheses as JSON"},
+      {"record", "record the frames on the Frame topic to a recording file"},
+      {"replay", "play a recording onto the Frame topic (for a daemon with source type dds)"},
   };
   return commands;
 }

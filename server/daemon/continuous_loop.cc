@@ -51,6 +51,11 @@ void ContinuousLoop::Stop() {
   }
 }
 
+void ContinuousLoop::SetPipeline(std::shared_ptr<const Pipeline> pipeline) {
+  std::lock_guard lock(mu_);
+  override_ = std::move(pipeline);
+}
+
 std::shared_ptr<const Cas> ContinuousLoop::latest() const {
   std::lock_guard lock(mu_);
   return latest_;
@@ -84,9 +89,12 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
   auto next = source_->Next();
   if (!next.ok()) {
     std::lock_guard lock(mu_);
-    stats_.source_state = next.status().code() == StatusCode::kOutOfRange
-                              ? "ended"
-                              : "error: " + next.status().message();
+    // Unavailable is a live source without a new frame (a stalled sensor): its message is the
+    // state ("stalled: no frame for 3.1 s").
+    const StatusCode code = next.status().code();
+    stats_.source_state = code == StatusCode::kOutOfRange    ? "ended"
+                          : code == StatusCode::kUnavailable ? next.status().message()
+                                                             : "error: " + next.status().message();
     return;
   }
   auto cas = std::make_shared<Cas>(*next);
@@ -97,7 +105,12 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
       std::chrono::milliseconds(static_cast<int>(std::max(1000.0, 4000.0 / rate_hz_)));
   options.stop = stop;
   options.disable_after_overruns = kDisableAfterOverruns;
-  const FrameReport report = executor_.Run(pipeline_, *cas, options);
+  std::shared_ptr<const Pipeline> scan;
+  {
+    std::lock_guard lock(mu_);
+    scan = override_;
+  }
+  const FrameReport report = executor_.Run(scan ? *scan : pipeline_, *cas, options);
   std::shared_ptr<const Cas> done = std::move(cas);
   if (consumer_) consumer_(done, report);
   std::lock_guard lock(mu_);

@@ -20,8 +20,8 @@ struct LoopStats {
   double achieved_rate_hz = 0;  // over the last few seconds
   uint64_t frames = 0;
   uint64_t iterations = 0;  // finished iterations, frames or not: the supervisor's heartbeat
-  uint64_t skipped = 0;                     // periods missed because an iteration overran
-  std::string source_state = "starting";    // "running", "ended", or the source's error
+  uint64_t skipped = 0;     // periods missed because an iteration overran
+  std::string source_state = "starting";    // "running", "ended", "stalled: ...", or an error
   double latest_frame_age_s = -1;           // since the latest processed frame's stamp; -1: none
   std::map<std::string, double> median_ms;  // per annotator, over the last 32 frames
   std::vector<std::string> disabled_annotators;  // for overrunning on 5 frames in a row
@@ -43,6 +43,10 @@ class ContinuousLoop {
   void Start();
   void Stop();
 
+  /// Runs `pipeline` instead of the loop's own from the next frame on (a scan); null goes back
+  /// to the loop's own. The loop keeps `pipeline` alive while it runs it.
+  void SetPipeline(std::shared_ptr<const Pipeline> pipeline);
+
   /// The latest analysed Cas (null before the first frame).
   std::shared_ptr<const Cas> latest() const;
   LoopStats stats() const;
@@ -60,6 +64,7 @@ class ContinuousLoop {
 
   mutable std::mutex mu_;
   std::shared_ptr<const Cas> latest_;
+  std::shared_ptr<const Pipeline> override_;  // guarded by mu_
   LoopStats stats_;
   std::map<std::string, std::vector<double>> recent_ms_;
   std::vector<std::chrono::steady_clock::time_point> recent_starts_;

@@ -2,20 +2,25 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <condition_variable>
 #include <cstdio>
 #include <mutex>
 
 #include "annotators/register.h"
+#include "client/dds/participant.h"
 #include "engine/base/text_file.h"
 #include "kb/knowledge_base.h"
 #include "kb/robot/robot_description.h"
 #include "server/common/paths.h"
 #include "server/daemon/continuous_loop.h"
+#include "server/daemon/dds_frame_source.h"
 #include "server/daemon/fault_injection.h"
 #include "server/daemon/perception_handler.h"
 #include "server/daemon/source_factory.h"
+#include "server/daemon/world_objects.h"
 #include "server/service/health_publisher.h"
 #include "server/service/query_service.h"
+#include "server/service/world_publisher.h"
 
 namespace sherlock {
 namespace {
@@ -43,6 +48,14 @@ struct Daemon::Impl {
   std::unique_ptr<QueryService> service;
   std::unique_ptr<HealthPublisher> health;
   std::string source_name;
+  // Frames that reached the belief state, for tasks that follow every frame.
+  std::mutex frame_mu;
+  std::condition_variable frame_cv;
+  uint64_t frames_consumed = 0;  // guarded by frame_mu
+  std::unique_ptr<TaskRegistry> tasks;
+  std::mutex world_mu;  // the loop publishes while the destructor may drop the publisher
+  std::unique_ptr<WorldPublisher> world;  // guarded by world_mu
+  uint64_t world_errors = 0;
 
   std::mutex latest_mu;
   LatestAnalysis latest;
@@ -56,9 +69,35 @@ struct Daemon::Impl {
       std::fprintf(stderr, "sherlockd: persisting the belief state: %s\n",
                    durable.ToString().c_str());
     }
-    std::lock_guard lock(latest_mu);
-    latest.cas = cas;
-    latest.assignments = update.assignments;
+    // Only what is durable is published: a subscriber never sees an object that a restart after
+    // SIGKILL would not bring back.
+    if (durable.ok()) PublishWorld();
+    {
+      std::lock_guard lock(latest_mu);
+      latest.cas = cas;
+      latest.assignments = update.assignments;
+    }
+    {
+      std::lock_guard lock(frame_mu);
+      ++frames_consumed;
+    }
+    frame_cv.notify_all();
+  }
+
+  uint64_t WaitForFrame(uint64_t seen, std::chrono::milliseconds timeout) {
+    std::unique_lock lock(frame_mu);
+    frame_cv.wait_for(lock, timeout, [&] { return frames_consumed != seen; });
+    return frames_consumed;
+  }
+
+  void PublishWorld() {
+    const auto snapshot = belief->Snapshot();
+    std::lock_guard lock(world_mu);
+    if (world == nullptr) return;
+    const Status s = world->Publish(WorldObjectsFromSnapshot(*snapshot), snapshot->version());
+    if (!s.ok() && world_errors++ % 100 == 0) {
+      std::fprintf(stderr, "sherlockd: publishing the world state: %s\n", s.ToString().c_str());
+    }
   }
 };
 
@@ -97,19 +136,20 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
                  d->belief->recovery_report().c_str());
   }
 
-  auto source = MakeSource(config.source);
-  if (!source.ok()) return source.status().WithContext("source");
-  d->source_name = (*source)->Describe();
+  std::unique_ptr<FrameSource> source;
+  if (config.source.type != "dds") {  // a Frame-topic source needs the participant, made below
+    auto made = MakeSource(config.source);
+    if (!made.ok()) return made.status().WithContext("source");
+    source = std::move(made).value();
+  }
   std::string dds_xml;
   if (!config.dds.config_file.empty()) {
     SHERLOCK_ASSIGN_OR_RETURN(dds_xml, ReadTextFile(config.dds.config_file, "DDS config file"));
+  } else if (config.source.type == "dds") {
+    dds_xml = dds::LargeSampleConfigXml();  // VGA RGB-D frames (DDS-NOTES.md)
   }
 
   Impl* raw = d.get();
-  d->loop = std::make_unique<ContinuousLoop>(
-      std::move(source).value(), *d->continuous, d->loop_executor, config.rate_hz,
-      config.annotator_timeout_ms,
-      [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
   PerceptionContext context;
   context.latest = [raw] {
     std::lock_guard lock(raw->latest_mu);
@@ -121,6 +161,15 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   context.registry = &registry;
   context.continuous = &d->continuous_spec;
   context.executor = &d->query_executor;
+  // Tasks hold a worker each; one worker always stays free for queries.
+  d->tasks = std::make_unique<TaskRegistry>(std::max(1, config.queries.workers - 1));
+  context.tasks = d->tasks.get();
+  context.swap_pipeline = [raw](std::shared_ptr<const Pipeline> scan) {
+    raw->loop->SetPipeline(std::move(scan));
+  };
+  context.wait_for_frame = [raw](uint64_t seen, std::chrono::milliseconds timeout) {
+    return raw->WaitForFrame(seen, timeout);
+  };
   d->handler = std::make_unique<PerceptionHandler>(std::move(context));
 
   QueryServiceOptions service_options;
@@ -130,6 +179,21 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   service_options.max_queued = static_cast<size_t>(config.queries.max_queued);
   service_options.default_deadline_ms = config.queries.default_deadline_ms;
   SHERLOCK_ASSIGN_OR_RETURN(d->service, QueryService::Create(service_options, d->handler.get()));
+  if (source == nullptr) {
+    // Half a period: a loop waiting for a frame must not overrun and count skipped periods.
+    const auto wait = std::chrono::milliseconds(static_cast<int>(500.0 / config.rate_hz));
+    auto dds_source =
+        DdsFrameSource::Create(d->service->participant(), config.source.sensor_id, wait);
+    if (!dds_source.ok()) return dds_source.status().WithContext("source");
+    source = std::move(dds_source).value();
+  }
+  d->source_name = source->Describe();
+  d->loop = std::make_unique<ContinuousLoop>(
+      std::move(source), *d->continuous, d->loop_executor, config.rate_hz,
+      config.annotator_timeout_ms,
+      [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
+  SHERLOCK_ASSIGN_OR_RETURN(d->world, WorldPublisher::Create(d->service->participant()));
+  d->PublishWorld();  // the restored world, before the first frame
   SHERLOCK_ASSIGN_OR_RETURN(d->health, HealthPublisher::Create(d->service->participant(), [raw] {
                               const LoopStats l = raw->loop->stats();
                               HealthReport r;
@@ -147,7 +211,12 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
 }
 
 Daemon::~Daemon() {
+  impl_->tasks->StopAll();  // running tracks end, so that the service can finish its queries
   impl_->health.reset();
+  {
+    std::lock_guard lock(impl_->world_mu);
+    impl_->world.reset();  // before the participant it lives in goes with the service
+  }
   impl_->service.reset();  // queries in flight finish; queued ones are answered "cancelled"
   impl_->loop->Stop();
   const Status s = impl_->belief->Acknowledge();

@@ -116,7 +116,9 @@ Result<DaemonConfig> ParseDaemonConfig(const std::string& yaml_text, const std::
   SHERLOCK_RETURN_IF_ERROR(Range(source, "annotator_timeout_ms", c.annotator_timeout_ms, 1, 60000));
 
   SHERLOCK_ASSIGN_OR_RETURN(Reader src, top.Child("source"));
-  SHERLOCK_RETURN_IF_ERROR(src.CheckKeys({"type", "scene", "path", "seed", "cached_frames"}));
+  SHERLOCK_RETURN_IF_ERROR(
+      src.CheckKeys({"type", "scene", "path", "seed", "cached_frames", "sensor_id"}));
+  SHERLOCK_RETURN_IF_ERROR(src.Get("sensor_id", c.source.sensor_id));
   SHERLOCK_RETURN_IF_ERROR(src.Get("type", c.source.type));
   SHERLOCK_RETURN_IF_ERROR(src.Get("scene", c.source.scene));
   SHERLOCK_RETURN_IF_ERROR(src.Get("path", c.source.path));

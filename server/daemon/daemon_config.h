@@ -20,6 +20,9 @@ struct SourceConfig {
   int seed = 1;
   /// Frames rendered once and replayed in a loop for a static scene, for type scene. Default: 8.
   int cached_frames = 8;
+  /// For type dds: take only frames whose sensor_id is this; empty takes every sensor's.
+  /// Default: empty.
+  std::string sensor_id;
 };
 
 struct QueryConfig {

@@ -1,9 +1,13 @@
 #include "server/daemon/perception_handler.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "engine/query/parser.h"
+#include "engine/query/printer.h"
+#include "engine/query/units.h"
 #include "kb/matching/candidate_from_cas.h"
 #include "server/daemon/answer_format.h"
 #include "server/daemon/belief_candidates.h"
@@ -42,65 +46,61 @@ void PerceptionHandler::Handle(const IncomingQuery& query, AnswerSink& sink) {
   } else if (const auto* inspect = std::get_if<query::InspectQuery>(&q.body)) {
     Inspect(*inspect, sink);
   } else {
-    sink.Finish(
-        Unimplemented("track, scan and count are not served yet: they come with the "
-                      "task-specific experts"));
+    Task(query, std::get<query::TaskQuery>(q.body), sink);
   }
 }
 
-void PerceptionHandler::Detect(const query::Query& query, const query::Description& description,
-                               AnswerSink& sink) {
+Result<FoundObjects> PerceptionHandler::Find(const query::Query& query,
+                                             const query::Description& description) {
   const LatestAnalysis latest = context_.latest();
-  if (latest.cas == nullptr) {
-    sink.Finish(Unavailable("no frame has been analysed yet"));
-    return;
-  }
+  if (latest.cas == nullptr) return Unavailable("no frame has been analysed yet");
   const auto snapshot = context_.belief->Snapshot();
   const std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*snapshot);
   const SnapshotBeliefs beliefs(believed);
-  auto plan = context_.planner->PlanQuery(query, *context_.continuous, &beliefs);
-  if (!plan.ok()) {
-    sink.Finish(plan.status());
-    return;
-  }
-  const bool needs_more = std::any_of(plan->steps.begin(), plan->steps.end(),
+  SHERLOCK_ASSIGN_OR_RETURN(kb::Plan plan,
+                            context_.planner->PlanQuery(query, *context_.continuous, &beliefs));
+  const bool needs_more = std::any_of(plan.steps.begin(), plan.steps.end(),
                                       [](const kb::PlannedStep& s) { return !s.from_continuous; });
-  std::vector<kb::CandidateObject> candidates;
-  std::string source = "belief state";
+  FoundObjects found;
+  found.source = "belief state";
   if (!needs_more) {
-    candidates = believed;
+    found.candidates = believed;
   } else {
-    auto pipeline = Pipeline::Build(*context_.registry, plan->ToPipelineSpec("planned"));
-    if (!pipeline.ok()) {
-      sink.Finish(pipeline.status().WithContext("planned pipeline"));
-      return;
-    }
+    auto pipeline = Pipeline::Build(*context_.registry, plan.ToPipelineSpec("planned"));
+    if (!pipeline.ok()) return pipeline.status().WithContext("planned pipeline");
     Cas cas(latest.cas->frame_ptr());
     const FrameReport report = context_.executor->Run(*pipeline, cas);
     if (!report.ok()) {
       std::fprintf(stderr, "sherlockd: planned pipeline: %s\n",
                    report.FirstError().ToString().c_str());
     }
-    candidates = kb::CandidatesFromCas(cas);
-    AdoptBeliefIds(candidates, believed);
-    source = "planned pipeline (" + std::to_string(pipeline->steps().size()) + " annotators)";
+    found.candidates = kb::CandidatesFromCas(cas);
+    AdoptBeliefIds(found.candidates, believed);
+    found.source = "planned pipeline (" + std::to_string(pipeline->steps().size()) + " annotators)";
   }
-  auto match = context_.matcher->Match(description, candidates);
-  if (!match.ok()) {
-    sink.Finish(match.status());
+  SHERLOCK_ASSIGN_OR_RETURN(auto match, context_.matcher->Match(description, found.candidates));
+  found.ranked = match.matches;
+  std::stable_sort(found.ranked.begin(), found.ranked.end(),
+                   [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
+  if (found.ranked.empty()) found.explanation = match.Explain();
+  return found;
+}
+
+void PerceptionHandler::Detect(const query::Query& query, const query::Description& description,
+                               AnswerSink& sink) {
+  auto found = Find(query, description);
+  if (!found.ok()) {
+    sink.Finish(found.status());
     return;
   }
-  std::vector<kb::ObjectMatch> ranked = match->matches;
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
-  for (const auto& m : ranked) {
-    if (!sink.Send(ToAnswer(candidates[m.index], m.confidence))) return;  // the client left
+  for (const auto& m : found->ranked) {
+    if (!sink.Send(ToAnswer(found->candidates[m.index], m.confidence))) return;  // the client left
   }
-  if (ranked.empty()) {
-    sink.Finish(Status(StatusCode::kOk, match->Explain() + " (from the " + source + ")"));
+  if (found->ranked.empty()) {
+    sink.Finish(Status(StatusCode::kOk, found->explanation + " (from the " + found->source + ")"));
   } else {
-    sink.Finish(
-        Status(StatusCode::kOk, std::to_string(ranked.size()) + " matching from the " + source));
+    sink.Finish(Status(StatusCode::kOk, std::to_string(found->ranked.size()) +
+                                            " matching from the " + found->source));
   }
 }
 
@@ -127,6 +127,236 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
   }
   sink.Send(*answer);
   sink.Finish(Status::Ok());
+}
+
+}  // namespace sherlock
+
+namespace sherlock {
+namespace {
+
+// (id #obj-3) in a track's target: the object to follow, without matching.
+std::optional<std::string> TargetId(const query::Description& d) {
+  const query::Attribute* a = d.Find("id");
+  if (a == nullptr) return std::nullopt;
+  if (const auto* id = std::get_if<query::ObjectId>(&a->value.node)) return id->id;
+  return std::nullopt;
+}
+
+// The description without the attributes the task reads itself (id, pose, width).
+query::Description WithoutTaskAttributes(const query::Description& d) {
+  query::Description out = d;
+  std::erase_if(out.attributes, [](const query::Attribute& a) {
+    return a.name == "id" || a.name == "pose" || a.name == "width";
+  });
+  return out;
+}
+
+// A count's region: a square of side `width` (metres) around the (x y z) of `pose`, seen from
+// above (the facing of a shelf, a part of a table). Absent when the target gives neither.
+struct CountRegion {
+  double x = 0, y = 0, half_width_m = 0;
+};
+
+Result<std::optional<CountRegion>> RegionOf(const query::Description& d) {
+  const query::Attribute* pose = d.Find("pose");
+  const query::Attribute* width = d.Find("width");
+  if (pose == nullptr && width == nullptr) return std::optional<CountRegion>();
+  if (pose == nullptr || width == nullptr) {
+    return InvalidArgument("count: a region needs both (pose (x y z)) and (width w)");
+  }
+  const auto* list = std::get_if<query::List>(&pose->value.node);
+  std::vector<double> xyz;
+  if (list != nullptr) {
+    for (const auto& v : list->items) {
+      if (const auto* n = std::get_if<query::Number>(&v.node)) xyz.push_back(query::InBaseUnit(*n));
+    }
+  }
+  if (list == nullptr || xyz.size() < 3 || xyz.size() != list->items.size()) {
+    return InvalidArgument("count: (pose ...) must be a list of numbers, (pose (x y z)) in metres");
+  }
+  const auto* w = std::get_if<query::Number>(&width->value.node);
+  if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {
+    return InvalidArgument("count: (width w) must be a positive length, e.g. (width 30 cm)");
+  }
+  return std::optional<CountRegion>(CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2});
+}
+
+const char* VerbName(query::Verb v) {
+  return v == query::Verb::kTrack ? "track" : v == query::Verb::kScan ? "scan" : "count";
+}
+
+}  // namespace
+
+void PerceptionHandler::Task(const IncomingQuery& incoming, const query::TaskQuery& task,
+                             AnswerSink& sink) {
+  const std::string target = task.target ? query::Print(*task.target) : "";
+  if (task.command == query::TaskCommand::kStop) {
+    const int n = context_.tasks->Stop(incoming.client_id, task.verb, task.query_id, target);
+    if (n == 0) {
+      sink.Finish(NotFound(std::string("no running ") + VerbName(task.verb) + " of this client " +
+                           (task.query_id ? "started by query " + std::to_string(*task.query_id)
+                                          : "with target " + target)));
+    } else {
+      sink.Finish(Status(StatusCode::kOk, std::string("stopped ") + std::to_string(n) + " " +
+                                              VerbName(task.verb) + (n == 1 ? "" : "s")));
+    }
+    return;
+  }
+  if (!task.target) {
+    sink.Finish(InvalidArgument(std::string(VerbName(task.verb)) + " needs a target"));
+    return;
+  }
+  switch (task.verb) {
+    case query::Verb::kCount:
+      Count(*task.target, sink);
+      return;
+    case query::Verb::kTrack:
+      Track(incoming, *task.target, sink);
+      return;
+    default:
+      Scan(incoming, *task.target, sink);
+      return;
+  }
+}
+
+void PerceptionHandler::Count(const query::Description& target, AnswerSink& sink) {
+  auto region = RegionOf(target);
+  if (!region.ok()) {
+    sink.Finish(region.status());
+    return;
+  }
+  query::Query detect;
+  const query::Description description = WithoutTaskAttributes(target);
+  detect.body = query::DetectQuery{description};
+  auto found = Find(detect, description);
+  if (!found.ok()) {
+    sink.Finish(found.status());
+    return;
+  }
+  int n = 0;
+  for (const auto& m : found->ranked) {
+    const kb::CandidateObject& c = found->candidates[m.index];
+    if (*region) {
+      if (!c.X_WO) continue;
+      const Eigen::Vector3d p = c.X_WO->translation();
+      if (std::abs(p.x() - (*region)->x) > (*region)->half_width_m ||
+          std::abs(p.y() - (*region)->y) > (*region)->half_width_m) {
+        continue;
+      }
+    }
+    if (!sink.Send(ToAnswer(c, m.confidence))) return;
+    ++n;
+  }
+  std::string why = found->explanation;
+  if (n == 0 && why.empty()) why = "none of the matching objects stands in the region";
+  sink.Finish(Status(StatusCode::kOk, std::to_string(n) + " counted from the " + found->source +
+                                          (n == 0 ? ": " + why : "")));
+}
+
+void PerceptionHandler::Track(const IncomingQuery& incoming, const query::Description& target,
+                              AnswerSink& sink) {
+  auto registered = context_.tasks->Begin(incoming.client_id, incoming.query_id,
+                                          query::Verb::kTrack, query::Print(target));
+  if (!registered.ok()) {
+    sink.Finish(registered.status());
+    return;
+  }
+  const std::shared_ptr<RunningTask> task = *registered;
+  std::optional<std::string> id = TargetId(target);
+  const query::Description description = WithoutTaskAttributes(target);
+  uint64_t seen = 0;
+  int updates = 0;
+  Status end = Status(StatusCode::kOk, "stopped by (command stop)");
+  while (!task->stop) {
+    const uint64_t frame = context_.wait_for_frame(seen, std::chrono::milliseconds(200));
+    if (!sink.ClientPresent()) break;  // the client went away, even while the object is unseen
+    if (frame == seen || task->stop) continue;
+    seen = frame;
+    const auto snapshot = context_.belief->Snapshot();
+    const std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*snapshot);
+    if (!id) {  // the best match of the description when it is first seen; then that object
+      auto match = context_.matcher->Match(description, believed);
+      if (!match.ok()) {
+        end = match.status();
+        break;
+      }
+      const kb::ObjectMatch* best = nullptr;
+      for (const auto& m : match->matches) {
+        if (best == nullptr || m.confidence > best->confidence) best = &m;
+      }
+      if (best == nullptr) continue;
+      id = believed[best->index].id;
+    }
+    auto it = std::find_if(believed.begin(), believed.end(),
+                           [&](const kb::CandidateObject& c) { return c.id == *id; });
+    if (it == believed.end()) continue;  // not believed (yet, or any more): nothing to say
+    AnswerObjectData update = ToAnswer(*it, 1.0);
+    update.annotations.push_back({"frame", std::to_string(frame), 1.0});
+    if (!sink.Send(update)) break;  // the client went away
+    ++updates;
+  }
+  if (context_.tasks->stopping()) end = Cancelled("sherlockd is stopping");
+  context_.tasks->End(task);
+  sink.Finish(Status(end.code(), end.message() + " after " + std::to_string(updates) +
+                                     " pose updates" + (id ? " of #" + *id : "")));
+}
+
+}  // namespace sherlock
+
+namespace sherlock {
+
+void PerceptionHandler::Scan(const IncomingQuery& incoming, const query::Description& target,
+                             AnswerSink& sink) {
+  auto registered = context_.tasks->Begin(incoming.client_id, incoming.query_id, query::Verb::kScan,
+                                          query::Print(target));
+  if (!registered.ok()) {
+    sink.Finish(registered.status());
+    return;
+  }
+  const std::shared_ptr<RunningTask> task = *registered;
+  auto end_task = [&](const Status& s) {
+    context_.tasks->End(task);
+    sink.Finish(s);
+  };
+  // The scanning pipeline: what the planner adds to the continuous pipeline for the target.
+  query::Query scan;
+  scan.body = query::DetectQuery{target};
+  const auto believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
+  const SnapshotBeliefs beliefs(believed);
+  auto plan = context_.planner->PlanQuery(scan, *context_.continuous, &beliefs);
+  if (!plan.ok()) return end_task(plan.status());
+  auto pipeline = Pipeline::Build(*context_.registry, plan->ToPipelineSpec("scan"));
+  if (!pipeline.ok()) return end_task(pipeline.status().WithContext("scanning pipeline"));
+  const size_t steps = pipeline->steps().size();
+  context_.swap_pipeline(std::make_shared<const Pipeline>(std::move(pipeline).value()));
+  // From here the loop runs the scanning pipeline and the belief state fuses its results over
+  // the frames; every object that comes to match is sent once.
+  std::set<std::string> sent;
+  uint64_t seen = context_.wait_for_frame(0, std::chrono::milliseconds(0));
+  const uint64_t first = seen;
+  Status end = Status(StatusCode::kOk, "stopped by (command stop)");
+  while (!task->stop && sink.ClientPresent()) {
+    const uint64_t frame = context_.wait_for_frame(seen, std::chrono::milliseconds(200));
+    if (frame == seen) continue;
+    seen = frame;
+    const auto now = CandidatesFromSnapshot(*context_.belief->Snapshot());
+    auto match = context_.matcher->Match(target, now);
+    if (!match.ok()) {
+      end = match.status();
+      break;
+    }
+    bool gone = false;
+    for (const auto& m : match->matches) {
+      if (!sent.insert(now[m.index].id).second) continue;
+      if (!sink.Send(ToAnswer(now[m.index], m.confidence))) gone = true;
+    }
+    if (gone) break;
+  }
+  context_.swap_pipeline(nullptr);  // back to the continuous pipeline
+  if (context_.tasks->stopping()) end = Cancelled("sherlockd is stopping");
+  end_task(Status(end.code(), end.message() + " after " + std::to_string(seen - first) +
+                                  " frames of the scanning pipeline (" + std::to_string(steps) +
+                                  " annotators): " + std::to_string(sent.size()) + " found"));
 }
 
 }  // namespace sherlock

@@ -8,6 +8,7 @@
 #include "engine/pipeline/executor.h"
 #include "kb/matching/matcher.h"
 #include "kb/planning/planner.h"
+#include "server/daemon/task_registry.h"
 #include "server/service/query_handler.h"
 
 namespace sherlock {
@@ -27,6 +28,20 @@ struct PerceptionContext {
   const Registry* registry = nullptr;
   const PipelineSpec* continuous = nullptr;
   Executor* executor = nullptr;  // runs planned pipelines, never the loop's executor
+  /// Waits up to `timeout` for a frame newer than `seen` to reach the belief state; returns the
+  /// number of the newest frame so far.
+  std::function<uint64_t(uint64_t seen, std::chrono::milliseconds timeout)> wait_for_frame;
+  TaskRegistry* tasks = nullptr;
+  /// Makes the continuous loop run `pipeline` from its next frame on; null: its own again.
+  std::function<void(std::shared_ptr<const Pipeline> pipeline)> swap_pipeline;
+};
+
+/// The matches of a description, ranked by confidence, and where they came from.
+struct FoundObjects {
+  std::vector<kb::CandidateObject> candidates;
+  std::vector<kb::ObjectMatch> ranked;
+  std::string source;       // "belief state" or "planned pipeline (N annotators)"
+  std::string explanation;  // why nothing matched, when nothing did
 };
 
 /// Answers queries from what the daemon perceives.
@@ -37,6 +52,15 @@ struct PerceptionContext {
 ///   and its hypotheses are matched; those that coincide with a belief-state object (within
 ///   5 cm) answer with its id.
 /// - inspect: the object's attributes from the belief state.
+/// - count: the objects a detect of the target finds (within a region when the target has
+///   (pose x y z) and (width w)), then a final answer "N counted".
+/// - track: after every frame, the pose of one object (given by (id #uid), else the best match of
+///   the target when it is first seen) until (command stop), the client goes away or the daemon
+///   stops. A task holds a query worker while it runs (TaskRegistry has the limits).
+/// - scan: the continuous loop runs the pipeline planned for the target (the continuous one plus
+///   the experts the target needs) until (command stop) or the client goes away; each object
+///   that comes to match in the belief state (which fuses the frames) is sent once. One scan at
+///   a time: a second is refused (FailedPrecondition) naming the first.
 /// Answers are ranked by confidence; an empty answer says why nothing matched.
 /// Thread-safety: Handle() runs concurrently on the query pool; it only reads snapshots.
 class PerceptionHandler final : public QueryHandler {
@@ -47,6 +71,11 @@ class PerceptionHandler final : public QueryHandler {
  private:
   void Detect(const query::Query& query, const query::Description& description, AnswerSink& sink);
   void Inspect(const query::InspectQuery& inspect, AnswerSink& sink);
+  void Count(const query::Description& target, AnswerSink& sink);
+  void Track(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
+  void Scan(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
+  void Task(const IncomingQuery& incoming, const query::TaskQuery& task, AnswerSink& sink);
+  Result<FoundObjects> Find(const query::Query& query, const query::Description& description);
   PerceptionContext context_;
 };
 

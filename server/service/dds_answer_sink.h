@@ -20,12 +20,12 @@ class DdsAnswerSink final : public AnswerSink {
 
   bool Send(const AnswerObjectData& object) override;
   void Finish(const Status& status) override;
+  bool ClientPresent() const override;
   bool finished() const { return finished_; }
   /// How many objects reached the writer.
   uint32_t sent() const { return sequence_; }
 
  private:
-  bool ClientPresent() const;
   std::shared_ptr<ClientWriter> writer_;
   std::string client_id_;
   uint64_t query_id_;

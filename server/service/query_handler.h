@@ -43,6 +43,8 @@ class AnswerSink {
   virtual ~AnswerSink() = default;
   virtual bool Send(const AnswerObjectData& object) = 0;
   virtual void Finish(const Status& status) = 0;
+  /// Whether the client is still there to receive answers (a long task asks between sends).
+  virtual bool ClientPresent() const { return true; }
 };
 
 /// Answers queries. Thread-safety: Handle() runs concurrently on the service's query pool.

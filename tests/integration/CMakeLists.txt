@@ -13,3 +13,15 @@ sherlock_test(planned_query_test SOURCES daemon_process.cc planned_query_test.cc
 add_dependencies(planned_query_test sherlockd)
 sherlock_test(demo_test SOURCES daemon_process.cc demo_test.cc LABELS integration)
 add_dependencies(demo_test sherlockd sherlock)
+sherlock_test(world_test SOURCES daemon_process.cc world_test.cc
+              LIBS sherlock::client sherlock::engine nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(world_test sherlockd sherlock)
+sherlock_test(frame_source_test SOURCES daemon_process.cc frame_source_test.cc
+              LIBS sherlock::client sherlock::engine LABELS integration)
+add_dependencies(frame_source_test sherlockd)
+sherlock_test(task_test SOURCES daemon_process.cc task_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(task_test sherlockd sherlock)
+sherlock_test(record_test SOURCES daemon_process.cc record_test.cc
+              LIBS sherlock::client sherlock::engine LABELS integration)
+add_dependencies(record_test sherlockd sherlock sherlock-record sherlock-replay)

@@ -18,21 +18,10 @@
 #include <vector>
 
 #include "sherlock/expected.h"
+#include "sherlock/types.h"
+#include "sherlock/world.h"
 
 namespace sherlock::client {
-
-/// Pose of an object in the world frame: metres and a unit quaternion.
-struct Pose {
-  double x = 0, y = 0, z = 0;
-  double qx = 0, qy = 0, qz = 0, qw = 1;
-};
-
-/// One annotation of an object: "SemanticColor.color" = "green" with its confidence in [0, 1].
-struct Annotation {
-  std::string name;
-  std::string value;
-  double confidence = 1.0;
-};
 
 /// One object that answers a query. `id` is the `#uid` that inspect and track take.
 struct ObjectAnswer {
@@ -81,6 +70,44 @@ struct ClientOptions {
   std::string client_id;
 };
 
+class Client;
+
+/// A continuous task running in sherlockd (Client::Track). Stop() ends it with (command stop);
+/// destroying the task stops it too. REQUIRES: the task is destroyed before its client.
+class Task {
+ public:
+  ~Task();
+  Task(const Task&) = delete;
+  Task& operator=(const Task&) = delete;
+
+  /// The query id that started the task (what `(track (query-id N) (command stop))` names).
+  std::uint64_t query_id() const;
+  /// Sends (command stop) and waits up to `timeout` for the task's final answer, which it
+  /// returns (status_message says why it ended and how many updates it sent).
+  QueryResult Stop(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+  /// True once the task's final answer has arrived (stopped, refused, or the daemon ended it).
+  bool done() const;
+
+  struct Impl;
+  explicit Task(std::unique_ptr<Impl> impl);
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A running watch of the world state (Client::WatchWorld); destroying it stops the callbacks.
+class WorldWatch {
+ public:
+  ~WorldWatch();
+  WorldWatch(const WorldWatch&) = delete;
+  WorldWatch& operator=(const WorldWatch&) = delete;
+  struct Impl;
+  explicit WorldWatch(std::unique_ptr<Impl> impl);
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 /// A connection to sherlockd.
 /// Thread-safety: every method may be called from any thread; answers are delivered to callbacks
 /// on the client's own reader thread (do not block in them).
@@ -111,14 +138,50 @@ class Client {
                            std::function<void(const QueryResult&)> on_done,
                            std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
 
+  /// (count (detect <description>)): the objects that match now, e.g.
+  /// Count("(an object (type 'Cup'))"). The result's objects are the ones counted.
+  QueryResult Count(const std::string& description,
+                    std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+
+  /// (track <target> (command start)): `on_update` runs with the object's pose after every frame
+  /// that saw it, until the task is stopped, the daemon ends it, or this client goes away.
+  /// `target` is an object id ("obj-3" or "#obj-3") or a description
+  /// ("(an object (color green))", whose best match is followed). `on_done` (may be empty) runs
+  /// once with the final answer.
+  std::unique_ptr<Task> Track(const std::string& target,
+                              std::function<void(const ObjectAnswer&)> on_update,
+                              std::function<void(const QueryResult&)> on_done = nullptr);
+
+  /// (scan (detect <description>) (command start)): the daemon's continuous loop runs the
+  /// pipeline planned for the description until the task is stopped; `on_found` runs once for
+  /// each object that comes to match. One scan at a time: a second one's `on_done` gets
+  /// kFailedPrecondition naming the first.
+  std::unique_ptr<Task> Scan(const std::string& description,
+                             std::function<void(const ObjectAnswer&)> on_found,
+                             std::function<void(const QueryResult&)> on_done = nullptr);
+
   /// The daemon's latest health report (it publishes one a second), waiting up to `timeout`.
   Expected<Health> ReadHealth(std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
+
+  /// The world state as the daemon publishes it now (objects ordered by id), waiting up to
+  /// `timeout` for it to arrive in full.
+  Expected<std::vector<WorldObject>> ReadWorld(
+      std::chrono::milliseconds timeout = std::chrono::milliseconds(3000));
+
+  /// Calls `on_change` for every change of the world (first the world as it stands, as kAdded),
+  /// on a thread of the watch, until the returned watch is destroyed.
+  /// REQUIRES: the watch is destroyed before this client.
+  Expected<std::unique_ptr<WorldWatch>> WatchWorld(
+      std::function<void(const WorldChange&)> on_change);
 
   const std::string& client_id() const;
 
  private:
   struct Impl;
   explicit Client(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Task> StartTask(const std::string& verb, const std::string& target,
+                                  std::function<void(const ObjectAnswer&)> on_object,
+                                  std::function<void(const QueryResult&)> on_done);
   std::unique_ptr<Impl> impl_;
 };
 

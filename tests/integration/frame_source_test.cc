@@ -1,0 +1,143 @@
+// sherlockd fed over the Frame topic (`source: {type: dds}`) by the client library's
+// FramePublisher, as a robot's camera driver would: the objects of the rendered frames appear in
+// the world state, and a sensor that stops sending shows in Status.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "daemon_process.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/sources/episode_source.h"
+#include "sherlock/client.h"
+#include "sherlock/frame_publisher.h"
+
+namespace sherlock {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::BinaryPath;
+using testing::ChildProcess;
+using testing::TestDomain;
+
+std::string WriteConfig(const std::string& text) {
+  char path[] = "/tmp/sherlockd-config-XXXXXX";
+  const int fd = mkstemp(path);
+  close(fd);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// What a camera driver fills in: the rendered frame as bytes and millimetres.
+client::CameraFrame ToCameraFrame(const Frame& f) {
+  client::CameraFrame c;
+  c.sensor_id = "head_kinect";
+  c.width = static_cast<uint32_t>(f.rgb.width());
+  c.height = static_cast<uint32_t>(f.rgb.height());
+  c.fx = f.intrinsics.fx;
+  c.fy = f.intrinsics.fy;
+  c.cx = f.intrinsics.cx;
+  c.cy = f.intrinsics.cy;
+  if (f.X_WC) {
+    const Eigen::Quaterniond q(f.X_WC->rotation());
+    const Eigen::Vector3d t = f.X_WC->translation();
+    c.camera_pose_world = client::Pose{t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
+  }
+  const auto* rgb = reinterpret_cast<const uint8_t*>(f.rgb.data());
+  c.rgb.assign(rgb, rgb + 3 * f.rgb.size());
+  c.depth_mm.resize(f.depth_m.size());
+  for (size_t i = 0; i < f.depth_m.size(); ++i) {
+    const float d = f.depth_m[i];
+    c.depth_mm[i] = std::isfinite(d) ? static_cast<uint16_t>(std::lround(d * 1000)) : 0;
+  }
+  return c;
+}
+
+uint64_t NowNs() {
+  return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch())
+                                   .count());
+}
+
+TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
+  const int domain = TestDomain();
+  ChildProcess daemon({BinaryPath("sherlockd"), "--config",
+                       WriteConfig("source: {type: dds}\nrate_hz: 2\n"), "--domain",
+                       std::to_string(domain)});
+  client::ClientOptions options;
+  options.domain_id = domain;
+  options.discovery_timeout = 20s;
+  auto publisher = client::FramePublisher::Create(options);  // first: it configures the domain
+  ASSERT_TRUE(publisher.ok()) << publisher.error().message;
+  auto connected = client::Client::Connect(options);
+  ASSERT_TRUE(connected.ok()) << connected.error().message << daemon.Output();
+  client::Client& c = *connected.value();
+  ASSERT_TRUE(publisher.value()->WaitForSubscriber(20s)) << daemon.Output();
+
+  // Before any frame the source says it is waiting.
+  std::this_thread::sleep_for(2500ms);  // Status comes once a second
+  auto waiting = c.ReadHealth(5s);
+  ASSERT_TRUE(waiting.ok()) << waiting.error().message;
+  EXPECT_EQ(waiting.value().source_state.rfind("waiting for frames on dds topic", 0), 0u)
+      << waiting.value().source_state;
+
+  // A frame that contradicts itself is refused by the publisher, naming the field.
+  client::CameraFrame bad;
+  bad.width = 4;
+  bad.height = 2;
+  bad.fx = bad.fy = 500;
+  bad.rgb.resize(5);
+  bad.depth_mm.resize(8);
+  auto refused = publisher.value()->Publish(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "frame: rgb has 5 bytes; width*height*3 is 24");
+
+  // Two rendered views of the still breakfast counter, sent at 5 Hz with fresh stamps.
+  auto scene = LoadBuiltinScene("breakfast");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EpisodeSource episode(*scene);
+  std::vector<client::CameraFrame> frames;
+  for (int i = 0; i < 2; ++i) {
+    auto f = episode.Next();
+    ASSERT_TRUE(f.ok()) << f.status();
+    frames.push_back(ToCameraFrame(**f));
+  }
+  std::vector<client::WorldObject> world;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  for (int i = 0; std::chrono::steady_clock::now() < give_up && world.size() < 4; ++i) {
+    client::CameraFrame& f = frames[i % 2];
+    f.stamp_ns = NowNs();
+    auto sent = publisher.value()->Publish(f);
+    ASSERT_TRUE(sent.ok()) << sent.error().message;
+    std::this_thread::sleep_for(200ms);
+    if (i % 5 == 4) {
+      auto w = c.ReadWorld(5s);
+      if (w.ok()) world = w.value();
+    }
+  }
+  ASSERT_GE(world.size(), 4u) << daemon.Output();
+  bool green_box = false;
+  for (const auto& o : world) {
+    ASSERT_TRUE(o.pose_world.has_value());
+    green_box |= o.Value("color") == "green" && std::abs(o.pose_world->x - (-0.38)) < 0.08;
+  }
+  EXPECT_TRUE(green_box) << "the green cereal box at x = -0.38 m is not in the world";
+  auto running = c.ReadHealth(5s);
+  ASSERT_TRUE(running.ok());
+  EXPECT_EQ(running.value().source_state, "running");
+
+  // The camera stops: Status says the source stalled and how old the latest frame is.
+  std::this_thread::sleep_for(3s);
+  auto stalled = c.ReadHealth(5s);
+  ASSERT_TRUE(stalled.ok());
+  EXPECT_EQ(stalled.value().source_state.rfind("stalled: no frame for ", 0), 0u)
+      << stalled.value().source_state;
+  EXPECT_GT(stalled.value().latest_frame_age_s, 2.0);
+  EXPECT_TRUE(daemon.running());
+}
+
+}  // namespace
+}  // namespace sherlock
