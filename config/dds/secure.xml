@@ -6,8 +6,9 @@
                               <name>_permissions.p7s in that folder
      Only participants with a certificate of the CA and permissions signed by it take part; a
      participant without security never matches; permissions decide who may publish queries or
-     frames. The handshake adds about 0.35 s before the first match (DDS-NOTES.md; measured by
-     tests/deploy/security_test). For another network, combine this <Security> block with the
+     frames. The handshake costs start-up time: a fresh `sherlock status` took 0.66 s
+     with security against 0.16 s without (+0.50 s, median of 5; tests/deploy/security_test
+     prints it; DDS-NOTES.md says 330-400 ms before the first match). For another network, combine this <Security> block with the
      <General> and <Discovery> of unicast-peers.xml. -->
 <CycloneDDS>
   <Domain id="any">
