@@ -13,7 +13,7 @@ const AnnotatorDescriptor& BoxGraspPointsAnnotator::Descriptor() {
       .input_annotations = {"Geometry"},
       .outputs = {{"GraspPoints", false, {"faces"}}},
       .parameters = {{"max_grasp_width_m", ParameterType::kDouble, 0.12, "widest a gripper opens"}},
-      .cost_ms = 0.05,
+      .cost_ms = 0.01,
   };
   return d;
 }

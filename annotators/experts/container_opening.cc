@@ -28,7 +28,7 @@ const AnnotatorDescriptor& ContainerOpeningAnnotator::Descriptor() {
                      {"distance_m", ParameterType::kDouble, 0.002,
                       "inlier distance from the circle"},
                      {"min_points", ParameterType::kInt, int64_t{12}, "fewest rim points fitted"}},
-      .cost_ms = 0.5,
+      .cost_ms = 0.2,
   };
   return d;
 }

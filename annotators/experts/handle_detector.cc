@@ -59,7 +59,7 @@ const AnnotatorDescriptor& HandleDetectorAnnotator::Descriptor() {
             "pixels whose |normal . up| exceeds this face up and are no handle's front"},
            {"min_on_front", ParameterType::kDouble, 0.45,
             "share of the valid pixels around a handle that must lie on its front"}},
-      .cost_ms = 12.0,
+      .cost_ms = 50.0,  // experts_bench, breakfast scene
   };
   return d;
 }

@@ -93,7 +93,7 @@ const AnnotatorDescriptor& SacModelFitterAnnotator::Descriptor() {
            {"iterations", ParameterType::kInt, int64_t{400}, "RANSAC iterations per model"},
            {"max_foot_gap_m", ParameterType::kDouble, 0.03,
             "a support at most this far below the lowest point is where the cylinder stands"}},
-      .cost_ms = 4.0,
+      .cost_ms = 130.0,  // experts_bench: ~26 ms CPU per hypothesis
   };
   return d;
 }

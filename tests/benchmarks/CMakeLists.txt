@@ -60,3 +60,10 @@ sherlock_warnings(soak_bench)
 target_link_libraries(soak_bench PRIVATE sherlock::client Threads::Threads)
 target_compile_definitions(soak_bench PRIVATE SHERLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(soak_bench sherlockd)
+
+# Each task-specific expert's cost per hypothesis next to the Geometry annotator (same run):
+#   experts_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+add_executable(experts_bench experts_bench.cc)
+sherlock_warnings(experts_bench)
+target_link_libraries(experts_bench PRIVATE sherlock::annotators benchmark::benchmark)
+target_compile_definitions(experts_bench PRIVATE SHERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
