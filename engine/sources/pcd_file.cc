@@ -102,6 +102,17 @@ Status CheckHeader(const std::string& path) {
     while (words >> word) values[key].push_back(word);
   }
   if (!values.count("DATA")) return bad("no DATA line");
+  // PCL goes on reading header lines after DATA for as long as they start with a keyword (by
+  // prefix, comments and blank lines skipped), so a body that does would be read as a second
+  // header: a crafted COUNT there kept its binary reader busy for half a minute (pcd_fuzz).
+  for (int i = 0; i < 64 && std::getline(in, line); ++i) {
+    if (line.empty() || line[0] == '#') continue;
+    for (const char* keyword : {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH",
+                                "HEIGHT", "VIEWPOINT", "POINTS", "DATA"}) {
+      if (line.rfind(keyword, 0) == 0) return bad("a header line after DATA");
+    }
+    break;
+  }
   const size_t fields = values["FIELDS"].size();
   if (fields == 0 || fields > 64 || values["SIZE"].size() != fields ||
       values["TYPE"].size() != fields ||

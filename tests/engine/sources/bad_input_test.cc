@@ -47,6 +47,20 @@ TEST(BadInput, TruncatedCompressedPcd) {
       DataLoss("'" + (dir / "cut.pcd") + "' is not a readable PCD file (corrupt or truncated)"));
 }
 
+// PCL reads keyword lines after DATA as more header: a second COUNT there made its binary reader
+// run for half a minute on 16 points (found by pcd_fuzz; the file is its reproducer).
+TEST(BadInput, HeaderLinesAfterDataAreRefusedBeforePclReadsThem) {
+  const std::string path =
+      std::string(SHERLOCK_SOURCE_DIR) + "/tests/fuzz/known/pcd_slow_read_body_binary";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "missing reproducer " << path;
+  EXPECT_EQ(
+      LoadPcdFrame(path).status(),
+      DataLoss("'" + path + "' is not a readable PCD file (header: a header line after DATA)"));
+  TempDir dir("bad-pcd");
+  WriteText(dir / "twice.pcd", std::string(kPcdHeader) + "COUNT 1 1 1 99999999\n0 0 1 0\n");
+  EXPECT_EQ(LoadPcdFrame(dir / "twice.pcd").status().code(), StatusCode::kDataLoss);
+}
+
 TEST(BadInput, PngOfTheWrongSizeOrType) {
   TempDir dir("bad-png");
   Intrinsics k;  // 640x480
