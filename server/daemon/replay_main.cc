@@ -78,7 +78,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sherlock replay: %s\n", frame.status().ToString().c_str());
       return 2;
     }
-    auto wire = FrameToWire(**frame);
+    // Stamped now, as a camera driver stamps its frames: the daemon's filters and the belief
+    // state's time decay read the stamps as the time of the observation.
+    Frame live = **frame;
+    live.stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count();
+    auto wire = FrameToWire(live);
     if (!wire.ok()) {
       std::fprintf(stderr, "sherlock replay: frame %lld: %s\n", static_cast<long long>(sent),
                    wire.status().ToString().c_str());
