@@ -1,11 +1,11 @@
 # Integration tests: sherlockd and the CLI as real processes over loopback DDS.
-sherlock_test(daemon_test SOURCES daemon_process.cc daemon_test.cc
+sherlock_test(daemon_test SOURCES daemon_process.cc test_client.cc daemon_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
 add_dependencies(daemon_test sherlockd sherlock)
 sherlock_test(analyze_test SOURCES daemon_process.cc analyze_test.cc
               LIBS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(analyze_test sherlock sherlock-analyze)
-sherlock_test(restart_test SOURCES daemon_process.cc restart_test.cc
+sherlock_test(restart_test SOURCES daemon_process.cc test_client.cc restart_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
 add_dependencies(restart_test sherlockd)
 sherlock_test(planned_query_test SOURCES daemon_process.cc planned_query_test.cc
@@ -13,13 +13,13 @@ sherlock_test(planned_query_test SOURCES daemon_process.cc planned_query_test.cc
 add_dependencies(planned_query_test sherlockd)
 sherlock_test(demo_test SOURCES daemon_process.cc demo_test.cc LABELS integration)
 add_dependencies(demo_test sherlockd sherlock)
-sherlock_test(world_test SOURCES daemon_process.cc world_test.cc
+sherlock_test(world_test SOURCES daemon_process.cc test_client.cc world_test.cc
               LIBS sherlock::client sherlock::engine nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(world_test sherlockd sherlock)
 sherlock_test(frame_source_test SOURCES daemon_process.cc frame_source_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(frame_source_test sherlockd)
-sherlock_test(task_test SOURCES daemon_process.cc task_test.cc
+sherlock_test(task_test SOURCES daemon_process.cc test_client.cc task_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
 add_dependencies(task_test sherlockd sherlock)
 sherlock_test(record_test SOURCES daemon_process.cc record_test.cc

@@ -109,4 +109,12 @@ int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeo
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+std::string WriteConfig(const std::string& text) {
+  char path[] = "/tmp/sherlockd-config-XXXXXX";
+  const int fd = mkstemp(path);
+  close(fd);
+  std::ofstream(path) << text;
+  return path;
+}
+
 }  // namespace sherlock::testing

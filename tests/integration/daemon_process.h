@@ -41,4 +41,7 @@ int TestDomain();
 /// Runs a command to completion; returns its exit code and puts its stdout in `out`.
 int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeout_ms = 20000);
 
+/// Writes `text` (a daemon config) to a fresh file under /tmp; returns its path.
+std::string WriteConfig(const std::string& text);
+
 }  // namespace sherlock::testing

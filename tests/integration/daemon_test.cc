@@ -8,6 +8,7 @@
 #include "daemon_process.h"
 #include "engine/base/status.h"
 #include "sherlock/client.h"
+#include "test_client.h"
 
 namespace sherlock {
 namespace {
@@ -15,31 +16,16 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::Connect;
 using testing::RunCommand;
 using testing::TestDomain;
-
-std::string WriteConfig(const std::string& text) {
-  char path[] = "/tmp/sherlockd-config-XXXXXX";
-  const int fd = mkstemp(path);
-  close(fd);
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::WriteConfig;
 
 // A light daemon: the built-in breakfast scene, the preprocessing pipeline at 10 Hz.
 const char kLightConfig[] =
     "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
     "pipeline: preprocessing\n"
     "rate_hz: 10\n";
-
-std::unique_ptr<client::Client> Connect(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 20s;
-  auto c = client::Client::Connect(options);
-  EXPECT_TRUE(c.ok()) << c.error().message;
-  return c.ok() ? std::move(c.value()) : nullptr;
-}
 
 TEST(DaemonTest, AConfigErrorNamesTheFileAndTheKey) {
   const std::string path = WriteConfig("rate_hz: 100\n");

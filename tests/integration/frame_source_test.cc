@@ -22,14 +22,7 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::TestDomain;
-
-std::string WriteConfig(const std::string& text) {
-  char path[] = "/tmp/sherlockd-config-XXXXXX";
-  const int fd = mkstemp(path);
-  close(fd);
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::WriteConfig;
 
 // What a camera driver fills in: the rendered frame as bytes and millimetres.
 client::CameraFrame ToCameraFrame(const Frame& f) {

@@ -17,6 +17,7 @@
 #include "daemon_process.h"
 #include "engine/base/status.h"
 #include "sherlock/client.h"
+#include "test_client.h"
 
 namespace sherlock {
 namespace {
@@ -24,6 +25,7 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::Connect;
 using testing::TestDomain;
 
 std::string TempDir() {
@@ -38,15 +40,6 @@ std::string WriteConfig(const std::string& dir, const std::string& name, double 
                       << "rate_hz: " << rate_hz << "\n"
                       << "persistence_dir: " << persistence_dir << "\n";
   return path;
-}
-
-std::unique_ptr<client::Client> Connect(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 20s;
-  auto c = client::Client::Connect(options);
-  EXPECT_TRUE(c.ok()) << c.error().message;
-  return c.ok() ? std::move(c.value()) : nullptr;
 }
 
 // Asks until the daemon has analysed a frame (before that it answers Unavailable). A query can

@@ -17,6 +17,7 @@
 #include "daemon_process.h"
 #include "engine/base/status.h"
 #include "sherlock/client.h"
+#include "test_client.h"
 
 namespace sherlock {
 namespace {
@@ -24,31 +25,16 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::Connect;
 using testing::RunCommand;
 using testing::TestDomain;
-
-std::string WriteConfig(const std::string& text) {
-  char path[] = "/tmp/sherlockd-config-XXXXXX";
-  const int fd = mkstemp(path);
-  close(fd);
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::WriteConfig;
 
 // Two workers: one task at a time (one worker stays free for queries).
 const char kConfig[] =
     "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
     "rate_hz: 2\n"
     "queries: {workers: 2}\n";
-
-std::unique_ptr<client::Client> Connect(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 20s;
-  auto c = client::Client::Connect(options);
-  EXPECT_TRUE(c.ok()) << c.error().message;
-  return c.ok() ? std::move(c.value()) : nullptr;
-}
 
 // The believed object that is green (the cereal box), waiting for it to be confirmed.
 std::optional<client::WorldObject> GreenBox(client::Client& c) {

@@ -14,6 +14,7 @@
 #include "daemon_process.h"
 #include "engine/scene/builtin_scenes.h"
 #include "sherlock/client.h"
+#include "test_client.h"
 
 namespace sherlock {
 namespace {
@@ -21,30 +22,15 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::Connect;
 using testing::RunCommand;
 using testing::TestDomain;
-
-std::string WriteConfig(const std::string& text) {
-  char path[] = "/tmp/sherlockd-config-XXXXXX";
-  const int fd = mkstemp(path);
-  close(fd);
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::WriteConfig;
 
 // The continuous pipeline on the still breakfast scene, at a rate sanitized builds hold.
 const char kBreakfastConfig[] =
     "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
     "rate_hz: 2\n";
-
-std::unique_ptr<client::Client> Connect(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 20s;
-  auto c = client::Client::Connect(options);
-  EXPECT_TRUE(c.ok()) << c.error().message;
-  return c.ok() ? std::move(c.value()) : nullptr;
-}
 
 // Waits until the published world holds at least `n` objects (objects are confirmed after a few
 // frames); returns the last world read.

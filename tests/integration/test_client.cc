@@ -1,0 +1,17 @@
+#include "test_client.h"
+
+#include <gtest/gtest.h>
+
+namespace sherlock::testing {
+
+std::unique_ptr<client::Client> Connect(int domain) {
+  using namespace std::chrono_literals;
+  client::ClientOptions options;
+  options.domain_id = domain;
+  options.discovery_timeout = 20s;
+  auto c = client::Client::Connect(options);
+  EXPECT_TRUE(c.ok()) << c.error().message;
+  return c.ok() ? std::move(c.value()) : nullptr;
+}
+
+}  // namespace sherlock::testing
