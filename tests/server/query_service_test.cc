@@ -5,7 +5,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <future>
 #include <latch>
+#include <mutex>
 #include <thread>
 
 #include "sherlock/client.h"
@@ -183,15 +185,33 @@ TEST(QueryServiceTest, AClientThatDisappearsMidStreamStopsItsAnswer) {
     }
     sink.Finish(Status::Ok());
   };
-  {
+  // The client goes away mid-stream, once its first answer is in. A query whose requester the
+  // service did not see in time is dropped unanswered (the documented request/reply race; rare,
+  // seen under heavy load): that is not what this test is about, so it asks again, at most
+  // three times, and never waits without a bound.
+  bool streaming = false;
+  std::string why;
+  for (int attempt = 0; attempt < 3 && !streaming; ++attempt) {
     auto c = Connect();
     ASSERT_NE(c, nullptr);
-    std::latch first(1);
+    auto first = std::make_shared<std::promise<std::string>>();
+    auto once = std::make_shared<std::once_flag>();
+    const auto tell = [first, once](std::string what) {
+      std::call_once(*once, [&] { first->set_value(std::move(what)); });
+    };
+    auto arrived = first->get_future();
     c->QueryAsync(
-        "(detect (an object))", [&](const client::ObjectAnswer&) { first.count_down(); }, nullptr,
+        "(detect (an object))", [tell](const client::ObjectAnswer&) { tell(""); },
+        [tell](const client::QueryResult& r) {
+          tell("finished without an object: status " + std::to_string(r.status_code) + " " +
+               r.status_message);
+        },
         10s);
-    first.wait();
+    ASSERT_EQ(arrived.wait_for(15s), std::future_status::ready) << "no answer within 15 s";
+    why = arrived.get();
+    streaming = why.empty();
   }  // the client goes away here, mid-stream
+  ASSERT_TRUE(streaming) << why;
   const auto give_up = std::chrono::steady_clock::now() + 5s;
   while (!send_failed && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(5ms);
