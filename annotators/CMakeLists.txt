@@ -9,6 +9,3 @@ target_link_libraries(sherlock_annotators PUBLIC sherlock::engine
                                                   pcl_filters pcl_search pcl_kdtree)
 # PCL headers only in the .cc files that need them (the textbook baseline, the evaluation).
 target_include_directories(sherlock_annotators SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-# Relative semantic-map paths in pipelines resolve against this folder (or $SHERLOCK_CONFIG_DIR).
-target_compile_definitions(sherlock_annotators PRIVATE
-  SHERLOCK_ANNOTATORS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -12,11 +12,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/query/CMakeLists.txt)
 endif()
 
 file(GLOB engine_sources CONFIGURE_DEPENDS
-  frame/*.cc cas/*.cc annotator/*.cc pipeline/*.cc sources/*.cc scene/*.cc recording/*.cc)
+  frame/*.cc cas/*.cc annotator/*.cc pipeline/*.cc sources/*.cc scene/*.cc recording/*.cc map/*.cc)
 sherlock_library(engine SOURCES ${engine_sources})
 target_link_libraries(sherlock_engine PUBLIC sherlock::base Eigen3::Eigen Threads::Threads
                                       PRIVATE yaml-cpp spdlog::spdlog opencv_core opencv_imgcodecs
                                               pcl_common pcl_io)
+# Relative semantic-map paths resolve against this folder (or $SHERLOCK_CONFIG_DIR).
+target_compile_definitions(sherlock_engine PRIVATE
+  SHERLOCK_ENGINE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # PCL headers only in the .cc files that read PCD files.
 target_include_directories(sherlock_engine SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 

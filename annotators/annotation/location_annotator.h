@@ -1,6 +1,6 @@
 #pragma once
 
-#include "annotators/common/semantic_map.h"
+#include "engine/map/semantic_map.h"
 #include "engine/annotator/annotator.h"
 #include "engine/annotator/descriptor.h"
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "annotators/common/semantic_map.h"
+#include "engine/map/semantic_map.h"
 #include "engine/annotator/annotator.h"
 #include "engine/annotator/descriptor.h"
 

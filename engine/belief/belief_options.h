@@ -5,22 +5,13 @@
 #include <vector>
 
 #include "engine/base/result.h"
+#include "engine/map/semantic_map.h"
 
 namespace YAML {
 class Node;
 }
 
 namespace sherlock {
-
-/// A region of the semantic map: an axis-aligned box in the world frame (metres).
-struct MapRegion {
-  std::string name;  // e.g. "counter_top"
-  Eigen::Vector3d min_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d max_W = Eigen::Vector3d::Zero();
-  bool Contains(const Eigen::Vector3d& p_W) const {
-    return (p_W.array() >= min_W.array()).all() && (p_W.array() <= max_W.array()).all();
-  }
-};
 
 /// How frame hypotheses are matched to belief-state objects.
 struct IdentityOptions {

@@ -59,9 +59,13 @@ const std::vector<PaperEpisodeSpec>& PaperEpisodes() {
 }
 
 std::vector<MapRegion> PaperEpisodeRegions() {
-  return {{"counter_top",
-           {-kCounterHalfX, kCounterY0, kCounterTop - 0.02},
-           {kCounterHalfX, kCounterY1, kCounterTop + 0.22}}};  // a held object is above it
+  MapRegion counter;
+  counter.name = "counter_top";
+  counter.category = "CounterTop";
+  counter.relation = "on";
+  counter.min_W = {-kCounterHalfX, kCounterY0, kCounterTop - 0.02};
+  counter.max_W = {kCounterHalfX, kCounterY1, kCounterTop + 0.22};  // a held object is above it
+  return {counter};
 }
 
 Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed, double rate_hz) {

@@ -1,4 +1,4 @@
-#include "annotators/common/semantic_map.h"
+#include "engine/map/semantic_map.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -76,7 +76,7 @@ Result<SemanticMap> LoadSemanticMap(const std::string& path) {
   std::filesystem::path file(path);
   if (file.is_relative()) {
     const char* env = std::getenv("SHERLOCK_CONFIG_DIR");
-    file = std::filesystem::path(env != nullptr ? env : SHERLOCK_ANNOTATORS_CONFIG_DIR) / file;
+    file = std::filesystem::path(env != nullptr ? env : SHERLOCK_ENGINE_CONFIG_DIR) / file;
   }
   std::ifstream in(file);
   if (!in) return NotFound("semantic map '" + file.string() + "' not found");

@@ -9,7 +9,7 @@
 #include "annotators/annotation/color_annotator.h"
 #include "annotators/annotation/geometry_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
-#include "annotators/common/semantic_map.h"
+#include "engine/map/semantic_map.h"
 
 namespace sherlock {
 namespace {

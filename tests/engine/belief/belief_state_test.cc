@@ -195,8 +195,15 @@ TEST(BeliefState, SnapshotsAreImmutable) {
 
 TEST(BeliefState, RegionOfInterestDropsObservationsOutsideActiveRegions) {
   BeliefStateOptions options;
-  options.regions = {{"source", {-0.2, -0.2, -0.2}, {0.2, 0.2, 0.2}},
-                     {"destination", {0.8, -0.2, -0.2}, {1.2, 0.2, 0.2}}};
+  const auto box = [](std::string name, Eigen::Vector3d min_W, Eigen::Vector3d max_W) {
+    MapRegion region;
+    region.name = std::move(name);
+    region.min_W = min_W;
+    region.max_W = max_W;
+    return region;
+  };
+  options.regions = {box("source", {-0.2, -0.2, -0.2}, {0.2, 0.2, 0.2}),
+                     box("destination", {0.8, -0.2, -0.2}, {1.2, 0.2, 0.2})};
   auto state = Make(options);
   EXPECT_FALSE(state->SetActiveRegions({"nowhere"}).ok());
   ASSERT_TRUE(state->SetActiveRegions({"source"}).ok());
