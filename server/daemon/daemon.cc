@@ -4,11 +4,13 @@
 
 #include <condition_variable>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 #include "annotators/register.h"
 #include "client/dds/participant.h"
 #include "engine/base/text_file.h"
+#include "engine/map/semantic_map.h"
 #include "kb/knowledge_base.h"
 #include "kb/robot/robot_description.h"
 #include "server/common/paths.h"
@@ -28,6 +30,30 @@ namespace {
 std::string RobotPath(const std::string& name) {
   if (name.find('/') != std::string::npos) return name;
   return ConfigDir() + "/robots/" + name + ".yaml";
+}
+
+// The semantic map the daemon runs with: the configured file (relative to the config folder), or
+// for a built-in scene its own map (config/maps/<scene>.yaml) when there is one; empty: the
+// pipeline's own map parameters stay as they are.
+std::string SemanticMapPath(const DaemonConfig& config) {
+  if (!config.semantic_map.empty()) {
+    return config.semantic_map[0] == '/' ? config.semantic_map
+                                         : ConfigDir() + "/" + config.semantic_map;
+  }
+  if (config.source.type != "scene") return "";
+  const std::string scene_map = ConfigDir() + "/maps/" + config.source.scene + ".yaml";
+  return std::filesystem::exists(scene_map) ? scene_map : "";
+}
+
+// Every continuous annotator with a `map` parameter (Location, RegionFilter) reads `map_path`.
+void UseSemanticMap(const Registry& registry, const std::string& map_path, PipelineSpec& spec) {
+  for (StepSpec& step : spec.steps) {
+    const AnnotatorDescriptor* descriptor = registry.Find(step.annotator);
+    if (descriptor == nullptr) continue;  // Pipeline::Build names it
+    for (const ParameterSpec& parameter : descriptor->parameters) {
+      if (parameter.name == "map") step.params["map"] = map_path;
+    }
+  }
 }
 
 }  // namespace
@@ -110,6 +136,14 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   if (config.test_faults) RegisterFaultInjection(d->registry);
   const Registry& registry = d->registry;
   SHERLOCK_ASSIGN_OR_RETURN(d->continuous_spec, LoadPipelineSpec(PipelinePath(config.pipeline)));
+  const std::string map_path = SemanticMapPath(config);
+  std::optional<SemanticMap> semantic_map;
+  if (!map_path.empty()) {
+    auto map = LoadSemanticMap(map_path);
+    if (!map.ok()) return map.status().WithContext("semantic_map");
+    semantic_map = std::move(map).value();
+    UseSemanticMap(registry, map_path, d->continuous_spec);
+  }
   SHERLOCK_ASSIGN_OR_RETURN(Pipeline pipeline, Pipeline::Build(registry, d->continuous_spec));
   d->continuous.emplace(std::move(pipeline));
   SHERLOCK_ASSIGN_OR_RETURN(RobotDescription robot, LoadRobotDescription(RobotPath(config.robot)));
@@ -125,6 +159,9 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
         belief_options, ParseBeliefStateOptions(YAML::Load(config.belief_yaml), "config: belief"));
   }
   if (belief_options.persist_dir.empty()) belief_options.persist_dir = config.persistence_dir;
+  // The region of interest is the semantic map's unless the belief section gives its own.
+  if (belief_options.regions.empty() && semantic_map)
+    belief_options.regions = semantic_map->regions;
   SHERLOCK_ASSIGN_OR_RETURN(
       ExpertReliabilities reliabilities,
       LoadConfiguredReliabilities(belief_options.reliabilities_file, ConfigDir()));

@@ -52,7 +52,10 @@ struct DaemonConfig {
   int annotator_timeout_ms = 200;
   /// Robot description: a name under config/robots or a path. Default: pr2.
   std::string robot = "pr2";
-  /// Semantic map file; empty for none. Default: empty.
+  /// Semantic map file (relative to the config folder): the continuous pipeline's Location and
+  /// RegionFilter read it, and its regions are the belief state's region of interest unless the
+  /// belief section lists its own. Empty: for a built-in scene its own map
+  /// (maps/<scene>.yaml) when there is one, else the pipeline's own. Default: empty.
   std::string semantic_map;
   /// Ontology files for the knowledge base; empty for the built-in set. Default: empty.
   std::vector<std::string> knowledge_base;
