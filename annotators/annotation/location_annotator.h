@@ -1,8 +1,8 @@
 #pragma once
 
-#include "engine/map/semantic_map.h"
 #include "engine/annotator/annotator.h"
 #include "engine/annotator/descriptor.h"
+#include "engine/map/semantic_map.h"
 
 namespace sherlock {
 

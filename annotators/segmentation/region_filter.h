@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/map/semantic_map.h"
 #include "engine/annotator/annotator.h"
 #include "engine/annotator/descriptor.h"
+#include "engine/map/semantic_map.h"
 
 namespace sherlock {
 
