@@ -110,17 +110,23 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
           }
           continue;
         }
-        Clock::time_point deadline = options.frame_deadline;
-        if (options.step_timeout.count() > 0) {
-          deadline = std::min(deadline, Clock::now() + options.step_timeout);
-        }
-        state->running_deadline[i] = deadline;
         ++state->in_flight;
-        RunContext context{deadline, state->stops[i]->get_token()};
+        const std::stop_token token = state->stops[i]->get_token();
+        const Clock::time_point frame_deadline = options.frame_deadline;
+        const auto step_timeout = options.step_timeout;
         const int disable_after = options.disable_after_overruns;
-        pool_.Submit([this, state, i, context, disable_after, &steps, &cas, &report]() {
+        pool_.Submit([this, state, i, token, frame_deadline, step_timeout, disable_after, &steps,
+                      &cas, &report]() {
+          // An annotator's budget starts when it starts, not when it was queued for a worker.
           const Clock::time_point start = Clock::now();
-          Status status = RunOne(steps[i], cas, context);
+          Clock::time_point deadline = frame_deadline;
+          if (step_timeout.count() > 0) deadline = std::min(deadline, start + step_timeout);
+          {
+            std::lock_guard start_lock(state->mu);
+            state->running_deadline[i] = deadline;
+          }
+          state->cv.notify_all();  // the watcher wakes up for the new deadline
+          Status status = RunOne(steps[i], cas, RunContext{deadline, token});
           const double ms = MsSince(start);
           std::lock_guard worker_lock(state->mu);
           StepReport& done = report.steps[i];
