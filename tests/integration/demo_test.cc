@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <regex>
 #include <string>
 
 #include "daemon_process.h"
@@ -34,7 +33,7 @@ TEST(DemoTest, TheReadmeRunCommandAnswersEverySampleQuery) {
   // Answers from the scene: objects for every well-formed query (the demo waits until the belief
   // state has confirmed some), the green cereal box, the yellow cup among the round things, and
   // the knowledge base's error for the misspelt type.
-  EXPECT_FALSE(std::regex_search(out, std::regex("\n0 objects:"))) << out;
+  EXPECT_EQ(out.find("\n0 objects:"), std::string::npos) << out;
   EXPECT_NE(out.find("color=green, shape=box"), std::string::npos) << out;
   EXPECT_NE(out.find("color=yellow, shape=round"), std::string::npos) << out;
   EXPECT_NE(out.find("no class 'objekt' in the knowledge base\n(exit code 2)"), std::string::npos)
