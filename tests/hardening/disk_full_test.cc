@@ -110,7 +110,7 @@ TEST(DiskFullTest, AFullDiskIsReportedRetriedAndNothingAcknowledgedIsLost) {
     std::filesystem::remove(disk + "/filler");
     std::filesystem::remove(disk + "/filler2");
     std::this_thread::sleep_for(3s);  // a dozen frames: persists retried on free space
-    const std::set<std::string> before = Ids(domain);
+    const std::set<std::string> before = WaitForIds(domain);  // one query may time out (ASan)
     ASSERT_FALSE(before.empty());
     std::this_thread::sleep_for(1s);
     daemon.Stop(SIGKILL);
