@@ -19,46 +19,20 @@
 #include <thread>
 
 #include "../integration/daemon_process.h"
+#include "believed_objects.h"
 #include "sherlock/client.h"
 
 namespace sherlock {
 namespace {
 
-// The object count of the newest "sherlockd: serving on ...; N objects believed" line: what the
-// daemon restored from disk before its first frame. -1 when there is no such line.
-int RestoredCount(const std::string& output) {
-  const size_t end = output.rfind(" objects believed");
-  if (end == std::string::npos) return -1;
-  const size_t start = output.rfind(' ', end - 1);
-  return std::atoi(output.substr(start + 1, end - start - 1).c_str());
-}
-
 using namespace std::chrono_literals;
+using testing::BelievedIds;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::RestoredCount;
 using testing::TestDomain;
+using testing::WaitForBelievedIds;
 using Clock = std::chrono::steady_clock;
-
-std::set<std::string> Ids(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 5s;
-  auto c = client::Client::Connect(options);
-  if (!c.ok()) return {};
-  std::set<std::string> ids;
-  for (const auto& o : c.value()->Query("(detect (an object))", 5s).objects) ids.insert(o.id);
-  return ids;
-}
-
-std::set<std::string> WaitForIds(int domain) {
-  const auto give_up = Clock::now() + 90s;
-  while (Clock::now() < give_up) {
-    auto ids = Ids(domain);
-    if (!ids.empty()) return ids;
-    std::this_thread::sleep_for(200ms);
-  }
-  return {};
-}
 
 bool WaitFor(const ChildProcess& p, const std::string& text, std::chrono::seconds limit) {
   const auto give_up = Clock::now() + limit;
@@ -89,7 +63,7 @@ TEST(DiskFullTest, AFullDiskIsReportedRetriedAndNothingAcknowledgedIsLost) {
                                       std::to_string(domain)};
   {
     ChildProcess daemon(argv);
-    ASSERT_FALSE(WaitForIds(domain).empty()) << daemon.Output();
+    ASSERT_FALSE(WaitForBelievedIds(domain, 90s).empty()) << daemon.Output();
     // Fill the disk to the last byte.
     {
       std::ofstream filler(disk + "/filler", std::ios::binary);
@@ -106,16 +80,17 @@ TEST(DiskFullTest, AFullDiskIsReportedRetriedAndNothingAcknowledgedIsLost) {
         << "no report of the full disk:\n"
         << daemon.Output();
     // Still serving on a full disk.
-    EXPECT_FALSE(Ids(domain).empty()) << daemon.Output();
+    EXPECT_FALSE(BelievedIds(domain).empty()) << daemon.Output();
     std::filesystem::remove(disk + "/filler");
     std::filesystem::remove(disk + "/filler2");
     std::this_thread::sleep_for(3s);  // a dozen frames: persists retried on free space
-    const std::set<std::string> before = WaitForIds(domain);  // one query may time out (ASan)
+    const std::set<std::string> before =
+        WaitForBelievedIds(domain, 90s);  // one query may time out (ASan)
     ASSERT_FALSE(before.empty());
     std::this_thread::sleep_for(1s);
     daemon.Stop(SIGKILL);
     ChildProcess again(argv);
-    const std::set<std::string> after = WaitForIds(domain);
+    const std::set<std::string> after = WaitForBelievedIds(domain, 90s);
     for (const auto& id : before) EXPECT_EQ(after.count(id), 1u) << id << " lost";
     ASSERT_TRUE(WaitFor(again, "objects believed", 60s)) << again.Output();
     EXPECT_GT(RestoredCount(again.Output()), 0) << again.Output();

@@ -16,24 +16,18 @@
 #include <thread>
 
 #include "../integration/daemon_process.h"
+#include "believed_objects.h"
 #include "sherlock/client.h"
 
 namespace sherlock {
 namespace {
 
-// The object count of the newest "sherlockd: serving on ...; N objects believed" line: what the
-// daemon restored from disk before its first frame. -1 when there is no such line.
-int RestoredCount(const std::string& output) {
-  const size_t end = output.rfind(" objects believed");
-  if (end == std::string::npos) return -1;
-  const size_t start = output.rfind(' ', end - 1);
-  return std::atoi(output.substr(start + 1, end - start - 1).c_str());
-}
-
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::RestoredCount;
 using testing::TestDomain;
+using testing::WaitForBelievedIds;
 using Clock = std::chrono::steady_clock;
 
 struct Setup {
@@ -60,30 +54,6 @@ Setup MakeSetup(const std::string& mode) {
   return s;
 }
 
-// Ids of the objects the daemon answers "(detect (an object))" with; empty if it does not
-// answer (yet).
-std::set<std::string> BelievedIds(int domain) {
-  client::ClientOptions options;
-  options.domain_id = domain;
-  options.discovery_timeout = 5s;
-  auto c = client::Client::Connect(options);
-  if (!c.ok()) return {};
-  const client::QueryResult r = c.value()->Query("(detect (an object))", 5s);
-  std::set<std::string> ids;
-  for (const auto& o : r.objects) ids.insert(o.id);
-  return ids;
-}
-
-std::set<std::string> WaitForObjects(int domain, std::chrono::seconds limit) {
-  const auto give_up = Clock::now() + limit;
-  while (Clock::now() < give_up) {
-    auto ids = BelievedIds(domain);
-    if (!ids.empty()) return ids;
-    std::this_thread::sleep_for(200ms);
-  }
-  return {};
-}
-
 void ExpectRestartWithBeliefState(const std::string& mode, const std::string& supervisor_says) {
   const Setup s = MakeSetup(mode);
   const int domain = TestDomain();
@@ -93,7 +63,7 @@ void ExpectRestartWithBeliefState(const std::string& mode, const std::string& su
       // Under ASan the child's SIGSEGV must stay a signal (ASan would turn it
       // into exit code 1); release builds ignore the variable.
       {"ASAN_OPTIONS=handle_segv=0"});
-  const std::set<std::string> before = WaitForObjects(domain, 90s);
+  const std::set<std::string> before = WaitForBelievedIds(domain, 90s);
   ASSERT_FALSE(before.empty()) << daemon.Output();
   std::this_thread::sleep_for(1s);  // a few more frames, every change made durable
 
@@ -105,7 +75,7 @@ void ExpectRestartWithBeliefState(const std::string& mode, const std::string& su
   }
   ASSERT_NE(daemon.Output().find(supervisor_says), std::string::npos) << daemon.Output();
   const auto noticed = Clock::now();
-  const std::set<std::string> after = WaitForObjects(domain, 90s);
+  const std::set<std::string> after = WaitForBelievedIds(domain, 90s);
   const auto back = Clock::now();
   ASSERT_FALSE(after.empty()) << daemon.Output();
   std::printf(
