@@ -15,12 +15,17 @@ inline constexpr char kAnswerTopic[] = "sherlock_answer";
 inline constexpr char kWorldTopic[] = "sherlock_world";
 inline constexpr char kStatusTopic[] = "sherlock_status";
 inline constexpr char kFrameTopic[] = "sherlock_frame";
+inline constexpr char kAnnotatorsTopic[] = "sherlock_annotators";
+inline constexpr char kSnapshotRequestTopic[] = "sherlock_snapshot_request";
+inline constexpr char kSnapshotTopic[] = "sherlock_snapshot";
 
 /// Quality of service per topic:
 /// - kQuery, kAnswer: reliable, volatile, keep-last 256 (keyless: see DDS-NOTES.md on key leaks).
 /// - kWorld: reliable, transient-local, keep-last 1 per slot: a late subscriber sees the world.
 /// - kStatus: reliable, transient-local, keep-last 1.
 /// - kFrame: reliable, keep-last 1: a slow daemon takes the newest frame, never a backlog.
+/// The annotator registry travels as kStatus (transient-local, one sample, written at start-up);
+/// snapshot requests as kQuery and snapshots as kAnswer, in the asking client's partition.
 enum class TopicKind { kQuery, kAnswer, kWorld, kStatus, kFrame };
 
 /// Answers for a client travel in a partition of their own, so that no client receives another's.
