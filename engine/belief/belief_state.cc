@@ -63,17 +63,6 @@ Eigen::Vector3d StandingPoint(const Observation& obs) {
   return {obs.position_W.x(), obs.position_W.y(), obs.bottom_z_W + kStandingAbove_m};
 }
 
-// The most probable word and its posterior from the accumulated log-evidence.
-void RecomputeValue(FusedAttribute* attribute) {
-  double best = -std::numeric_limits<double>::infinity();
-  for (const auto& [word, evidence] : attribute->log_evidence) {
-    if (evidence > best) best = evidence, attribute->value = word;
-  }
-  double total = 0.0;
-  for (const auto& [word, evidence] : attribute->log_evidence) total += std::exp(evidence - best);
-  attribute->confidence = total > 0 ? 1.0 / total : 0.0;
-}
-
 }  // namespace
 
 BeliefState::BeliefState(BeliefStateOptions options, ExpertReliabilities reliabilities)
@@ -377,7 +366,7 @@ int BeliefState::MergeMovedObjects(const std::vector<std::string>& disappeared_i
       }
       for (const auto& [word, evidence] : attribute.log_evidence)
         sum.log_evidence[word] += evidence;
-      RecomputeValue(&sum);
+      reliabilities_.Decide(type, &sum);
     }
     const std::string newer_id = newer.id;
     ReplaceObject(slot_of_id_.at(gone.id), std::move(moved));

@@ -21,6 +21,7 @@ constexpr double kMinLogLikelihood = -6.0;
 void ExpertReliabilities::Learn(const std::string& type, const std::string& source,
                                 const std::string& said, const std::string& truth) {
   counts_[type][source][truth][said] += 1.0;
+  truth_counts_[type][truth] += 1.0;
   domain_[type][said] = 1;
   domain_[type][truth] = 1;
 }
@@ -101,16 +102,36 @@ void ExpertReliabilities::Accumulate(const ExpertVote& vote, FusedAttribute* att
   for (const std::string& truth : candidates) {
     attribute->log_evidence[truth] += LogLikelihood(vote.type, vote.source, vote.value, truth);
   }
+  Decide(vote.type, attribute);
+}
+
+double ExpertReliabilities::LogPrior(const std::string& type, const std::string& truth) const {
+  // Every source's rows count: the experts of a type saw the same objects, so this is their mean.
+  auto type_it = truth_counts_.find(type);
+  if (type_it == truth_counts_.end()) return 0.0;
+  auto it = type_it->second.find(truth);
+  if (it == type_it->second.end() || it->second <= 0.0) return 0.0;
+  double total = 0.0;
+  for (const auto& [word, count] : type_it->second) total += count;
+  return std::log(it->second * static_cast<double>(type_it->second.size()) / total);
+}
+
+void ExpertReliabilities::Decide(const std::string& type, FusedAttribute* attribute) const {
+  // Posterior (up to a constant) of each word; log_evidence keeps the likelihoods alone, so that
+  // evidence summed from two objects (a moved object's merge) still holds the prior once.
+  std::map<std::string, double> posterior;
   double best = -std::numeric_limits<double>::infinity();
   for (const auto& [word, evidence] : attribute->log_evidence) {
-    if (evidence > best) {
-      best = evidence;
+    const double p = evidence + LogPrior(type, word);
+    posterior[word] = p;
+    if (p > best) {
+      best = p;
       attribute->value = word;
     }
   }
   double total = 0.0;
-  for (const auto& [word, evidence] : attribute->log_evidence) total += std::exp(evidence - best);
-  attribute->confidence = 1.0 / total;
+  for (const auto& [word, p] : posterior) total += std::exp(p - best);
+  attribute->confidence = total > 0.0 ? 1.0 / total : 0.0;
 }
 
 Status ExpertReliabilities::Save(const std::string& path) const {
@@ -173,6 +194,7 @@ Result<ExpertReliabilities> ExpertReliabilities::Load(const std::string& path) {
           const std::string truth_word = truth.first.as<std::string>();
           const std::string said_word = said.first.as<std::string>();
           out.counts_[type_name][source_name][truth_word][said_word] += count;
+          out.truth_counts_[type_name][truth_word] += count;
           out.domain_[type_name][said_word] = 1;
           out.domain_[type_name][truth_word] = 1;
         }

@@ -12,8 +12,12 @@ namespace sherlock {
 
 /// How far each expert can be trusted, learned from labelled data: for every annotation type and
 /// source, a confusion table of the word it said against the true word. Fusion treats the experts
-/// as independent given the true value (the paper's probabilistic ensemble, naive-Bayes form) and
-/// sums their log-likelihoods over experts and frames.
+/// as independent given the true value (the paper's probabilistic ensemble, naive-Bayes form):
+/// it sums their log-likelihoods over experts and frames and adds the log prior of the true word
+/// once. The prior matters where two experts err in opposite directions: Shape calls some round
+/// objects "box" and FootprintShape some boxes "round", and when they disagree the likelihoods
+/// are nearly even, so how often each true word occurs decides (without it fusion took the
+/// rarer word and was worse per observation than Shape alone).
 /// Thread-safety: const methods may run concurrently; Learn() and Load() need exclusive access.
 class ExpertReliabilities {
  public:
@@ -35,8 +39,17 @@ class ExpertReliabilities {
   /// Sources with a learned table for `type`.
   std::vector<std::string> Sources(const std::string& type) const;
 
+  /// log P(truth) relative to a true word of average frequency: log(share of the learned
+  /// examples whose truth is `truth` x number of learned true words). 0 for a word never learned
+  /// as a truth (nothing known: it is neither favoured nor ruled out, so an expert's word the
+  /// learning data never had, like "white", can still win).
+  double LogPrior(const std::string& type, const std::string& truth) const;
+
   /// Adds the evidence of `vote` to `attribute` and recomputes its value and confidence.
   void Accumulate(const ExpertVote& vote, FusedAttribute* attribute) const;
+  /// The value and confidence of `attribute` (of annotation type `type`) from its accumulated
+  /// log-likelihoods plus the log prior of each word: the posterior's most probable word.
+  void Decide(const std::string& type, FusedAttribute* attribute) const;
 
   /// YAML: {<type>: {<source>: {<truth>: {<said>: count}}}}. Save writes atomically.
   Status Save(const std::string& path) const;
@@ -47,6 +60,8 @@ class ExpertReliabilities {
   using Table = std::map<std::string, std::map<std::string, double>>;
   std::map<std::string, std::map<std::string, Table>> counts_;
   std::map<std::string, std::map<std::string, int>> domain_;  // type -> word -> 1
+  // truth_counts_[type][truth]: learned examples of every source with that true word.
+  std::map<std::string, std::map<std::string, double>> truth_counts_;
   double default_accuracy_;
 };
 

@@ -68,6 +68,51 @@ TEST(ExpertReliabilities, FusesAcrossFramesForOneObject) {
   EXPECT_GT(fused.confidence, 0.5);
 }
 
+// Two experts that err in opposite directions, as Shape and FootprintShape do: A calls a quarter
+// of the round objects "box" and never a box "round"; B calls a fifth of the boxes "round" and
+// never a round object "box"; boxes are twice as common. When they disagree the likelihoods are
+// nearly even and only the prior tells that a box is likelier: without it fusion was worse per
+// observation than A alone.
+TEST(ExpertReliabilities, OppositeErrorsAreDecidedByThePriorNotAgainstIt) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  auto truth_of = [&] { return u(rng) < 2.0 / 3.0 ? std::string("box") : std::string("round"); };
+  auto a_says = [&](const std::string& t) { return t == "round" && u(rng) < 0.25 ? "box" : t; };
+  auto b_says = [&](const std::string& t) { return t == "box" && u(rng) < 0.22 ? "round" : t; };
+  ExpertReliabilities r;
+  for (int i = 0; i < 3000; ++i) {
+    const std::string t = truth_of();
+    r.Learn("Shape", "A", a_says(t), t);
+    r.Learn("Shape", "B", b_says(t), t);
+  }
+  EXPECT_GT(r.LogPrior("Shape", "box"), r.LogPrior("Shape", "round"));
+  int a_right = 0, b_right = 0, fused_right = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const std::string t = truth_of();
+    const std::string a = a_says(t), b = b_says(t);
+    FusedAttribute fused;
+    r.Accumulate({"Shape", "A", a, 1.0}, &fused);
+    r.Accumulate({"Shape", "B", b, 1.0}, &fused);
+    a_right += a == t;
+    b_right += b == t;
+    fused_right += fused.value == t;
+  }
+  EXPECT_GE(fused_right, std::max(a_right, b_right))
+      << "fused " << fused_right << ", A " << a_right << ", B " << b_right;
+}
+
+// A word the learning data never had as a truth (no white object in the synthetic episodes) has a
+// neutral prior: an expert saying it can still be believed.
+TEST(ExpertReliabilities, AWordNeverLearnedIsNotRuledOutByThePrior) {
+  ExpertReliabilities r;
+  for (int i = 0; i < 500; ++i) r.Learn("SemanticColor", "Color", "red", "red");
+  for (int i = 0; i < 100; ++i) r.Learn("SemanticColor", "Color", "blue", "blue");
+  EXPECT_DOUBLE_EQ(r.LogPrior("SemanticColor", "white"), 0.0);
+  FusedAttribute fused;
+  r.Accumulate({"SemanticColor", "Color", "white", 1.0}, &fused);
+  EXPECT_EQ(fused.value, "white");
+}
+
 TEST(ExpertReliabilities, SavesAndLoads) {
   ExpertReliabilities r;
   r.Learn("Shape", "x", "box", "box");
