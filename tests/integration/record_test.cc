@@ -91,7 +91,9 @@ TEST(RecordTest, ReplayFeedsTheDaemonAndRecordWritesTheTopicBack) {
   }
   ASSERT_TRUE(health.ok()) << health.error().message;
   EXPECT_EQ(health.value().source_state, "running") << daemon.Output();
-  EXPECT_LT(health.value().latest_frame_age_s, 2.0);
+  // Frames come every 0.25 s; a stalled replay would be as old as the test (tens of seconds).
+  // 5 s leaves room for Status (once a second) on a loaded 2-core machine (2.26 s seen in CI).
+  EXPECT_LT(health.value().latest_frame_age_s, 5.0);
   replay.Stop(SIGTERM);
   unlink(recording.c_str());
   unlink(copy.c_str());
