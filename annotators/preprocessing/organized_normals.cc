@@ -1,57 +1,160 @@
 #include "annotators/preprocessing/organized_normals.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "engine/cas/views.h"
 
 namespace sherlock {
 namespace {
 
-// One pass of a box average along rows (stride 1) or columns (stride w) over neighbours within
-// `radius` that are valid and depth-continuous with the centre; the result is renormalised.
-// The depth of each valid normal's point (NaN where the normal is not) makes one comparison test
-// both, and the window is clipped to the image once per pixel, so the inner loop has no branch
-// but the continuity test (this pass was the pipeline's hottest loop).
-void BoxPass(const OrganizedCloud& cloud, int radius, float ratio, bool along_rows,
-             const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>& out) {
-  const int w = cloud.width, h = cloud.height;
-  const int stride = along_rows ? 1 : w, len = along_rows ? w : h;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<float> z_of(in.size());
-  for (size_t i = 0; i < in.size(); ++i) {
-    z_of[i] = in[i].z() == in[i].z() ? cloud.points_C[i].z() : nan;
+// The filters below run over rows of four pixels at a time with GCC/Clang vector extensions
+// (SSE2 on x86-64, NEON on arm64, plain code elsewhere), as the shipped build has no -march and
+// -O2 does not vectorise these loops by itself. Every lane does exactly the scalar arithmetic of
+// the per-pixel formula, in the same order, so the normals are bit for bit those of a scalar loop.
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+constexpr int kLanes = 4;
+
+F4 Load(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void Store(float* p, F4 v) { std::memcpy(p, &v, sizeof v); }
+F4 Splat(float x) { return F4{x, x, x, x}; }
+F4 Abs(F4 v) { return std::bit_cast<F4>(std::bit_cast<I4>(v) & 0x7fffffff); }
+// Lanes of `a` where `mask` is set, zero elsewhere.
+F4 Masked(I4 mask, F4 a) { return std::bit_cast<F4>(mask & std::bit_cast<I4>(a)); }
+// Lanes of `a` where `mask` is set, of `b` elsewhere.
+F4 Select(I4 mask, F4 a, F4 b) {
+  return std::bit_cast<F4>((mask & std::bit_cast<I4>(a)) | (~mask & std::bit_cast<I4>(b)));
+}
+// Exact square root per lane (Eigen's packet sqrt is an approximation under EIGEN_FAST_MATH).
+#if defined(__SSE2__)
+F4 Sqrt(F4 v) { return _mm_sqrt_ps(v); }
+#else
+// Inputs are finite and >= 0 here, so std::sqrt takes no errno path.
+F4 Sqrt(F4 v) { return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])}; }
+#endif
+
+const float kNan = std::numeric_limits<float>::quiet_NaN();
+
+// One float per pixel with a margin around the image (and a row length rounded up to whole
+// vectors), so a filter reads neighbours up to `pad` pixels away without bounds checks. Depth
+// planes are filled with NaN: a NaN depth fails every continuity test, which is how the window
+// is clipped at the border. Other planes are only read where a depth passed (zero elsewhere).
+class Plane {
+ public:
+  Plane(int w, int h, int pad, int min_width, float fill = 0.f)
+      : pad_(pad),
+        stride_((std::max(w, min_width) + kLanes - 1) / kLanes * kLanes + 2 * pad),
+        size_(static_cast<size_t>(stride_) * (h + 2 * pad)),
+        data_(new float[size_]) {
+    // Filled a vector at a time (std::vector's fill is a scalar loop at -O2); the size is a
+    // multiple of kLanes.
+    for (size_t i = 0; i < size_; i += kLanes) Store(data_.get() + i, Splat(fill));
   }
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const int i = y * w + x;
-      const float z = z_of[i];
-      if (z != z) {
-        out[i] = Eigen::Vector3f(nan, nan, nan);
-        continue;
-      }
-      const int pos = along_rows ? x : y;
-      const int first = std::max(-radius, -pos), last = std::min(radius, len - 1 - pos);
-      const float jump = ratio * z;
-      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-      for (int d = first; d <= last; ++d) {
-        const int j = i + d * stride;
-        if (std::abs(z_of[j] - z) < jump) sum += in[j];  // the centre itself passes
-      }
-      out[i] = sum * (1.f / sum.norm());
+  float* Row(int y) { return data_.get() + static_cast<size_t>(y + pad_) * stride_ + pad_; }
+  int stride() const { return stride_; }
+
+ private:
+  int pad_, stride_;
+  size_t size_;
+  std::unique_ptr<float[]> data_;
+};
+
+// The normals of one row from central differences `r` pixels away (one-sided next to a missing
+// neighbour or a depth jump), towards the camera; NaN where there is none. z_of gets the depth
+// of each pixel that has a normal, NaN elsewhere. Columns r..w-r-1 are written, in whole vectors
+// (the last one may overlap the one before: writing a pixel twice gives the same value).
+void FirstPassRow(const float* X, const float* Y, const float* Z, int w, int r, int stride,
+                  float ratio, float* nx, float* ny, float* nz, float* z_of) {
+  const int up = -r * stride, down = r * stride;
+  for (int x0 = r; x0 < w - r; x0 += kLanes) {
+    const int i = std::min(x0, std::max(r, w - r - kLanes));
+    const F4 px = Load(X + i), py = Load(Y + i), pz = Load(Z + i);
+    const F4 jump = Splat(ratio) * pz;
+    // A missing neighbour (NaN) or missing centre fails the test.
+    const I4 lo = Abs(Load(Z + i - r) - pz) < jump, ro = Abs(Load(Z + i + r) - pz) < jump;
+    const I4 uo = Abs(Load(Z + i + up) - pz) < jump, dn = Abs(Load(Z + i + down) - pz) < jump;
+    const F4 dxx = Select(ro, Load(X + i + r), px) - Select(lo, Load(X + i - r), px);
+    const F4 dxy = Select(ro, Load(Y + i + r), py) - Select(lo, Load(Y + i - r), py);
+    const F4 dxz = Select(ro, Load(Z + i + r), pz) - Select(lo, Load(Z + i - r), pz);
+    const F4 dyx = Select(dn, Load(X + i + down), px) - Select(uo, Load(X + i + up), px);
+    const F4 dyy = Select(dn, Load(Y + i + down), py) - Select(uo, Load(Y + i + up), py);
+    const F4 dyz = Select(dn, Load(Z + i + down), pz) - Select(uo, Load(Z + i + up), pz);
+    // n = dy x dx, as Eigen's cross() computes it.
+    F4 n0 = dyy * dxz - dyz * dxy;
+    F4 n1 = dyz * dxx - dyx * dxz;
+    F4 n2 = dyx * dxy - dyy * dxx;
+    const F4 sq = n0 * n0 + (n1 * n1 + n2 * n2);  // Eigen's order: x + (y + z)
+    const I4 finite = sq == sq;
+    const F4 norm = Sqrt(Select(finite, sq, Splat(0.f)));
+    const I4 ok = (lo | ro) & (uo | dn) & finite & (norm > Splat(0.f));
+    n0 /= norm;
+    n1 /= norm;
+    n2 /= norm;
+    const F4 side = n0 * px + (n1 * py + n2 * pz);
+    const F4 sign = Select(side > Splat(0.f), Splat(-1.f), Splat(1.f));  // towards the camera
+    Store(nx + i, Select(ok, n0 * sign, Splat(kNan)));
+    Store(ny + i, Select(ok, n1 * sign, Splat(kNan)));
+    Store(nz + i, Select(ok, n2 * sign, Splat(kNan)));
+    Store(z_of + i, Select(ok, pz, Splat(kNan)));
+  }
+}
+
+// One row of the box average over `radius` neighbours `step` floats apart (1: along the row;
+// the plane's stride: along the column) that have a normal and are depth-continuous with the
+// centre, renormalised. Taps are summed in window order, skipped ones adding nothing, as a
+// per-pixel loop would; a centre without a normal sums to zero and comes out NaN. When `depth`
+// is given, z_out gets the depth of each pixel whose result is a normal (NaN elsewhere), for
+// the next pass. kRadius > 0 fixes the radius at compile time so the taps are unrolled.
+template <int kRadius>
+void BoxRow(const float* nx, const float* ny, const float* nz, const float* z_of, int w, int radius,
+            int step, float ratio, float* out_x, float* out_y, float* out_z, const float* depth,
+            float* z_out) {
+  if constexpr (kRadius > 0) radius = kRadius;
+  for (int x = 0; x < w; x += kLanes) {
+    const F4 z = Load(z_of + x);
+    const F4 jump = Splat(ratio) * z;
+    F4 sx = Splat(0.f), sy = Splat(0.f), sz = Splat(0.f);
+#pragma GCC unroll 16
+    for (int d = -radius; d <= radius; ++d) {
+      const int j = x + d * step;
+      const I4 near = Abs(Load(z_of + j) - z) < jump;
+      sx += Masked(near, Load(nx + j));
+      sy += Masked(near, Load(ny + j));
+      sz += Masked(near, Load(nz + j));
     }
+    const F4 inv = Splat(1.f) / Sqrt(sx * sx + (sy * sy + sz * sz));
+    const F4 rz = sz * inv;
+    Store(out_x + x, sx * inv);
+    Store(out_y + x, sy * inv);
+    Store(out_z + x, rz);
+    if (depth != nullptr) Store(z_out + x, Select(rz == rz, Load(depth + x), Splat(kNan)));
+  }
+}
+
+void BoxRow(const float* nx, const float* ny, const float* nz, const float* z_of, int w, int radius,
+            int step, float ratio, float* out_x, float* out_y, float* out_z,
+            const float* depth = nullptr, float* z_out = nullptr) {
+  if (radius == 2) {  // the default
+    BoxRow<2>(nx, ny, nz, z_of, w, radius, step, ratio, out_x, out_y, out_z, depth, z_out);
+  } else {
+    BoxRow<0>(nx, ny, nz, z_of, w, radius, step, ratio, out_x, out_y, out_z, depth, z_out);
   }
 }
 
 }  // namespace
-
-void OrganizedNormalsAnnotator::Smooth(const OrganizedCloud& cloud, int radius, float ratio,
-                                       NormalMap& normals) {
-  std::vector<Eigen::Vector3f> tmp(normals.normals_C.size());
-  BoxPass(cloud, radius, ratio, /*along_rows=*/true, normals.normals_C, tmp);
-  BoxPass(cloud, radius, ratio, /*along_rows=*/false, tmp, normals.normals_C);
-}
 
 const AnnotatorDescriptor& OrganizedNormalsAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
@@ -84,41 +187,53 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   if (cloud == nullptr) return FailedPrecondition("OrganizedNormals: no cloud view");
   if (window_ < 1) return InvalidArgument("OrganizedNormals: window must be at least 1");
   const int w = cloud->width, h = cloud->height, r = window_;
+  const int radius = std::max(0, smoothing_radius_);
+  const float ratio = static_cast<float>(max_depth_jump_ratio_);
+  const int min_width = 2 * r + kLanes;  // room for one vector of the first pass
+  Plane px(w, h, radius, min_width), py(w, h, radius, min_width), pz(w, h, radius, min_width);
+  for (int y = 0; y < h; ++y) {
+    const Eigen::Vector3f* p = cloud->points_C.data() + static_cast<size_t>(y) * w;
+    float *X = px.Row(y), *Y = py.Row(y), *Z = pz.Row(y);
+    for (int x = 0; x < w; ++x) X[x] = p[x].x(), Y[x] = p[x].y(), Z[x] = p[x].z();
+  }
+  // Without smoothing these planes are the result: NaN where no normal is made.
+  const float unset = radius > 0 ? 0.f : kNan;
+  Plane nx(w, h, radius, min_width, unset), ny(w, h, radius, min_width, unset),
+      nz(w, h, radius, min_width, unset);
+  Plane z_of(w, h, radius, min_width, kNan);
+  for (int y = r; y < h - r; ++y) {
+    if ((y & 31) == 0 && context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
+    FirstPassRow(px.Row(y), py.Row(y), pz.Row(y), w, r, px.stride(), ratio, nx.Row(y), ny.Row(y),
+                 nz.Row(y), z_of.Row(y));
+    // An image narrower than one vector between its borders: undo what landed past them.
+    for (int x = std::max(r, w - r); x < r + kLanes; ++x) {
+      nx.Row(y)[x] = ny.Row(y)[x] = nz.Row(y)[x] = z_of.Row(y)[x] = kNan;
+    }
+  }
+  if (radius > 0) {
+    // Along rows into t*, then along columns back into n*. The column pass skips neighbours by
+    // the depth of the row pass's valid normals.
+    Plane tx(w, h, radius, min_width), ty(w, h, radius, min_width), tz(w, h, radius, min_width);
+    Plane tz_of(w, h, radius, min_width, kNan);
+    for (int y = 0; y < h; ++y) {
+      BoxRow(nx.Row(y), ny.Row(y), nz.Row(y), z_of.Row(y), w, radius, 1, ratio, tx.Row(y),
+             ty.Row(y), tz.Row(y), pz.Row(y), tz_of.Row(y));
+    }
+    if (context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
+    for (int y = 0; y < h; ++y) {
+      BoxRow(tx.Row(y), ty.Row(y), tz.Row(y), tz_of.Row(y), w, radius, tx.stride(), ratio,
+             nx.Row(y), ny.Row(y), nz.Row(y));
+    }
+  }
   auto normals = std::make_shared<NormalMap>();
   normals->width = w;
   normals->height = h;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  normals->normals_C.assign(static_cast<size_t>(w) * h, Eigen::Vector3f(nan, nan, nan));
-  const float ratio = static_cast<float>(max_depth_jump_ratio_);
-  const auto& pts = cloud->points_C;
-  for (int y = r; y < h - r; ++y) {
-    if ((y & 31) == 0 && context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
-    for (int x = r; x < w - r; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      const Eigen::Vector3f& p = pts[i];
-      if (!OrganizedCloud::Valid(p)) continue;
-      const float jump = ratio * p.z();
-      const Eigen::Vector3f& l = pts[i - r];
-      const Eigen::Vector3f& rt = pts[i + r];
-      const Eigen::Vector3f& u = pts[i - static_cast<size_t>(r) * w];
-      const Eigen::Vector3f& d = pts[i + static_cast<size_t>(r) * w];
-      // Use the one-sided difference when one neighbour is missing or across an edge.
-      auto ok = [&](const Eigen::Vector3f& q) {
-        return OrganizedCloud::Valid(q) && std::abs(q.z() - p.z()) < jump;
-      };
-      const bool lo = ok(l), ro = ok(rt), uo = ok(u), dn = ok(d);
-      if (!(lo || ro) || !(uo || dn)) continue;
-      const Eigen::Vector3f dx = (ro ? rt : p) - (lo ? l : p);
-      const Eigen::Vector3f dy = (dn ? d : p) - (uo ? u : p);
-      Eigen::Vector3f n = dy.cross(dx);
-      const float norm = n.norm();
-      if (!(norm > 0.f)) continue;
-      n /= norm;
-      if (n.dot(p) > 0.f) n = -n;  // towards the camera
-      normals->normals_C[i] = n;
-    }
+  normals->normals_C.resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    Eigen::Vector3f* n = normals->normals_C.data() + static_cast<size_t>(y) * w;
+    const float *X = nx.Row(y), *Y = ny.Row(y), *Z = nz.Row(y);
+    for (int x = 0; x < w; ++x) n[x] = {X[x], Y[x], Z[x]};
   }
-  if (smoothing_radius_ > 0) Smooth(*cloud, smoothing_radius_, ratio, *normals);
   cas.SetView<NormalMap>(kNormalsView, std::move(normals));
   return Status::Ok();
 }

@@ -9,7 +9,8 @@ namespace sherlock {
 /// Surface normals of the organized cloud from the cross product of central differences over
 /// image neighbours `window` pixels away, skipping neighbours across a depth discontinuity, then
 /// averaged over a (2 smoothing_radius + 1)^2 box (separable, again skipping depth jumps).
-/// Cost is linear in the pixel count with no search structure (a few ms on VGA).
+/// Cost is linear in the pixel count with no search structure; rows are filtered four pixels at
+/// a time (a few ms on VGA).
 /// Inputs: view cloud. Outputs: view normals (camera frame, towards the camera).
 /// Thread-safety: Process() is reentrant.
 class OrganizedNormalsAnnotator final : public Annotator {
@@ -19,8 +20,6 @@ class OrganizedNormalsAnnotator final : public Annotator {
   Status Process(Cas& cas, const RunContext& context) override;
 
  private:
-  static void Smooth(const OrganizedCloud& cloud, int radius, float ratio, NormalMap& normals);
-
   int window_;
   double max_depth_jump_ratio_;
   int smoothing_radius_;

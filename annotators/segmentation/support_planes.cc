@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -46,32 +48,50 @@ PlaneFit FitPlane(const std::vector<Eigen::Vector3f>& points, const Eigen::Vecto
 }
 
 // The normal mode that points most against the image y axis: the up direction of a camera held
-// roughly upright. Modes are found greedily among up to 600 normals (12 degree cones).
+// roughly upright. Modes are found greedily among up to 600 normals (12 degree cones). Which
+// normals share a cone is tested once per pair into bit rows (the test is symmetric), so each
+// round counts a cone's free members with popcounts instead of repeating every dot product.
 Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
   const size_t stride = std::max<size_t>(1, samples.size() / 600);
   std::vector<Eigen::Vector3f> normals;
   for (size_t i = 0; i < samples.size(); i += stride) normals.push_back(samples[i].n_C);
   const float cos_cone = std::cos(12.f * kDegToRad);
-  const size_t min_mode = std::max<size_t>(10, normals.size() / 20);
-  std::vector<char> taken(normals.size(), 0);
+  const size_t n = normals.size(), words = (n + 63) / 64;
+  const size_t min_mode = std::max<size_t>(10, n / 20);
+  std::vector<uint64_t> cone(n * words, 0);  // bit j of row i: normals i and j share a cone
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i; j < n; ++j) {
+      if (normals[i].dot(normals[j]) > cos_cone) {
+        cone[i * words + j / 64] |= uint64_t{1} << (j % 64);
+        cone[j * words + i / 64] |= uint64_t{1} << (i % 64);
+      }
+    }
+  }
+  std::vector<uint64_t> free_bits(words, ~uint64_t{0});  // not yet taken by a mode
+  if (n % 64 != 0) free_bits.back() = (uint64_t{1} << (n % 64)) - 1;
+  auto free_in_cone = [&](size_t i) {
+    size_t count = 0;
+    for (size_t k = 0; k < words; ++k) {
+      count += static_cast<size_t>(std::popcount(cone[i * words + k] & free_bits[k]));
+    }
+    return count;
+  };
+  auto is_free = [&](size_t j) { return (free_bits[j / 64] >> (j % 64)) & 1; };
   Eigen::Vector3f best_up = -Eigen::Vector3f::UnitY();
   float best_score = -2.f;
   for (int round = 0; round < 5; ++round) {
     size_t best_i = 0, best_count = 0;
-    for (size_t i = 0; i < normals.size(); ++i) {
-      if (taken[i]) continue;
-      size_t count = 0;
-      for (size_t j = 0; j < normals.size(); ++j) {
-        count += (!taken[j] && normals[i].dot(normals[j]) > cos_cone) ? 1 : 0;
-      }
+    for (size_t i = 0; i < n; ++i) {
+      if (!is_free(i)) continue;
+      const size_t count = free_in_cone(i);
       if (count > best_count) best_count = count, best_i = i;
     }
     if (best_count < min_mode) break;
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-    for (size_t j = 0; j < normals.size(); ++j) {
-      if (!taken[j] && normals[best_i].dot(normals[j]) > cos_cone) {
+    for (size_t j = 0; j < n; ++j) {
+      if (is_free(j) && ((cone[best_i * words + j / 64] >> (j % 64)) & 1)) {
         mean += normals[j];
-        taken[j] = 1;
+        free_bits[j / 64] &= ~(uint64_t{1} << (j % 64));
       }
     }
     mean.normalize();

@@ -5,6 +5,9 @@
 //
 //   continuous_pipeline_bench --benchmark_min_time=3
 //   SHERLOCK_BENCH_SEQUENTIAL=1 continuous_pipeline_bench   (annotators one at a time)
+//   SHERLOCK_BENCH_ITERATIONS=5 valgrind --tool=callgrind continuous_pipeline_bench
+//     (that many frames and iterations of each pipeline instead of a minimum time: instruction
+//     counts per annotator that do not depend on the machine's load)
 
 #include <benchmark/benchmark.h>
 
@@ -82,8 +85,20 @@ void BM_TextbookPclPipeline(benchmark::State& state) {
   state.counters["clusters/frame"] = static_cast<double>(clusters) / static_cast<double>(next);
 }
 
-BENCHMARK(BM_ContinuousPipeline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_TextbookPclPipeline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// SHERLOCK_BENCH_ITERATIONS, or 0 when unset: run for a minimum time.
+int FixedIterations() {
+  const char* v = std::getenv("SHERLOCK_BENCH_ITERATIONS");
+  return v == nullptr ? 0 : std::max(1, std::atoi(v));
+}
+
+void Register(const char* name, void (*run)(benchmark::State&)) {
+  auto* b = benchmark::RegisterBenchmark(name, run)->Unit(benchmark::kMillisecond);
+  if (FixedIterations() > 0) {
+    b->Iterations(FixedIterations());
+  } else {
+    b->MinTime(2.0);
+  }
+}
 
 }  // namespace
 }  // namespace sherlock
@@ -91,7 +106,8 @@ BENCHMARK(BM_TextbookPclPipeline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 int main(int argc, char** argv) {
   using namespace sherlock;
   const std::string folder = std::string(SHERLOCK_DATA_DIR) + "/mosd-learn";
-  for (int i = 0; i <= 44; ++i) {
+  const int frames = FixedIterations() > 0 ? std::min(45, FixedIterations()) : 45;
+  for (int i = 0; i < frames; ++i) {
     auto frame = LoadPcdFrame(folder + "/learn" + std::to_string(i) + ".pcd");
     if (!frame.ok()) {
       std::fprintf(stderr, "continuous_pipeline_bench: %s\n", frame.status().ToString().c_str());
@@ -99,6 +115,8 @@ int main(int argc, char** argv) {
     }
     Frames().push_back(std::make_shared<const Frame>(std::move(frame).value()));
   }
+  Register("BM_ContinuousPipeline", BM_ContinuousPipeline);
+  Register("BM_TextbookPclPipeline", BM_TextbookPclPipeline);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
