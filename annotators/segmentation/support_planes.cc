@@ -232,11 +232,17 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       }
     }
   }
-  // Connected regions of each plane on the sample grid.
-  auto grid_label = [&](int gx, int gy) {
-    const int x = std::min(w - 1, gx * step + step / 2), y = std::min(h - 1, gy * step + step / 2);
-    return label[static_cast<size_t>(y) * w + x];
-  };
+  // Connected regions of each plane on the sample grid; cell_label is the label of each cell's
+  // sample pixel.
+  std::vector<int8_t> cell_label(static_cast<size_t>(gw) * gh);
+  for (int gy = 0; gy < gh; ++gy) {
+    const int y = std::min(h - 1, gy * step + step / 2);
+    for (int gx = 0; gx < gw; ++gx) {
+      const int x = std::min(w - 1, gx * step + step / 2);
+      cell_label[gy * gw + gx] = label[static_cast<size_t>(y) * w + x];
+    }
+  }
+  auto grid_label = [&](int gx, int gy) { return cell_label[gy * gw + gx]; };
   UnionFind regions(gw * gh);
   for (int gy = 0; gy < gh; ++gy) {
     for (int gx = 0; gx < gw; ++gx) {
@@ -249,7 +255,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   std::vector<std::vector<int>> region_cells(gw * gh);
   for (int c = 0; c < gw * gh; ++c) {
-    if (grid_label(c % gw, c / gw) >= 0) region_cells[regions.Find(c)].push_back(c);
+    if (cell_label[c] >= 0) region_cells[regions.Find(c)].push_back(c);
   }
   std::vector<int> support_of_root(gw * gh, -1);
   std::vector<SupportPlane> planes;
@@ -286,15 +292,24 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     support_of_root[root] = static_cast<int>(planes.size());
     planes.push_back(std::move(plane));
   }
-  // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region.
+  // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region. The
+  // support of each cell and the cell of each column are looked up once, not per pixel.
+  std::vector<int> cell_support(static_cast<size_t>(gw) * gh, -1);
+  for (int c = 0; c < gw * gh; ++c) {
+    if (cell_label[c] >= 0) cell_support[c] = support_of_root[regions.Find(c)];
+  }
+  std::vector<int> column_cell(w);
+  for (int x = 0; x < w; ++x) column_cell[x] = std::min(gw - 1, x / step);
   for (int y = 0; y < h; ++y) {
+    const int row_cell = std::min(gh - 1, y / step) * gw;
+    const int8_t* row_label = label.data() + static_cast<size_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      if (label[i] < 0) continue;
-      const int cell = std::min(gh - 1, y / step) * gw + std::min(gw - 1, x / step);
-      if (grid_label(cell % gw, cell / gw) != label[i]) continue;
-      const int s = support_of_root[regions.Find(cell)];
-      if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(i));
+      const int8_t l = row_label[x];
+      if (l < 0) continue;
+      const int cell = row_cell + column_cell[x];
+      if (cell_label[cell] != l) continue;
+      const int s = cell_support[cell];
+      if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(y * w + x));
     }
   }
   std::sort(planes.begin(), planes.end(), [](const SupportPlane& a, const SupportPlane& b) {
