@@ -44,6 +44,11 @@ std::string FormatTable(const client::QueryResult& r) {
   os << r.objects.size() << (r.objects.size() == 1 ? " object" : " objects");
   if (!r.status_message.empty()) os << ": " << r.status_message;
   os << "\n";
+  if (r.stale) {
+    os << "stale: the latest frame was analysed "
+       << (r.frame_age_s < 0 ? "never" : Fixed(r.frame_age_s, 1) + " s ago")
+       << " (source: " << r.source_state << ")\n";
+  }
   return os.str();
 }
 
@@ -51,6 +56,8 @@ std::string FormatJson(const client::QueryResult& r) {
   nlohmann::json j;
   j["query_id"] = r.query_id;
   j["status"] = {{"code", r.status_code}, {"message", r.status_message}};
+  j["freshness"] = {
+      {"stale", r.stale}, {"frame_age_s", r.frame_age_s}, {"source_state", r.source_state}};
   j["objects"] = nlohmann::json::array();
   for (const auto& o : r.objects) {
     nlohmann::json jo{{"id", o.id}, {"class", o.class_name}, {"confidence", o.confidence}};

@@ -64,6 +64,9 @@ void Client::Impl::Deliver(const sherlock_wire_Answer& answer) {
     if (answer.final_answer) {
       it->second.result.status_code = answer.status_code;
       it->second.result.status_message = answer.status_message;
+      it->second.result.frame_age_s = answer.frame_age_s;
+      it->second.result.stale = answer.stale;
+      it->second.result.source_state = answer.source_state;
       done = std::move(it->second.result);
       on_done = std::move(it->second.on_done);
       pending.erase(it);

@@ -68,6 +68,8 @@ LoopStats ContinuousLoop::stats() const {
   s.disabled_annotators = executor_.Disabled();
   if (latest_ != nullptr) {
     s.latest_frame_age_s = static_cast<double>(NowNs() - latest_->frame().stamp_ns) * 1e-9;
+    // The stamp is the sensor's (a recording's, a scene's): staleness is judged on our clock.
+    s.since_latest_frame_s = std::chrono::duration<double>(Clock::now() - latest_at_).count();
   }
   // Starts over the last 3 s: (n - 1) intervals between the first and the newest start, or up to
   // now when the loop has stalled for more than two periods (so a stuck loop reads as slow).
@@ -115,6 +117,7 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
   if (consumer_) consumer_(done, report);
   std::lock_guard lock(mu_);
   latest_ = done;
+  latest_at_ = Clock::now();
   ++stats_.frames;
   stats_.source_state = "running";
   for (const auto& s : report.steps) {

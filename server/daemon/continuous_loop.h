@@ -21,9 +21,10 @@ struct LoopStats {
   uint64_t frames = 0;
   uint64_t iterations = 0;  // finished iterations, frames or not: the supervisor's heartbeat
   uint64_t skipped = 0;     // periods missed because an iteration overran
-  std::string source_state = "starting";    // "running", "ended", "stalled: ...", or an error
-  double latest_frame_age_s = -1;           // since the latest processed frame's stamp; -1: none
-  std::map<std::string, double> median_ms;  // per annotator, over the last 32 frames
+  std::string source_state = "starting";  // "running", "ended", "stalled: ...", or an error
+  double latest_frame_age_s = -1;         // since the latest processed frame's stamp; -1: none
+  double since_latest_frame_s = -1;       // since the loop finished its latest frame (steady clock)
+  std::map<std::string, double> median_ms;       // per annotator, over the last 32 frames
   std::vector<std::string> disabled_annotators;  // for overrunning on 5 frames in a row
 };
 
@@ -64,7 +65,8 @@ class ContinuousLoop {
 
   mutable std::mutex mu_;
   std::shared_ptr<const Cas> latest_;
-  std::shared_ptr<const Pipeline> override_;  // guarded by mu_
+  std::chrono::steady_clock::time_point latest_at_;  // when latest_ was finished
+  std::shared_ptr<const Pipeline> override_;         // guarded by mu_
   LoopStats stats_;
   std::map<std::string, std::vector<double>> recent_ms_;
   std::vector<std::chrono::steady_clock::time_point> recent_starts_;

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
@@ -70,6 +72,10 @@ struct Daemon::Impl {
   Executor loop_executor{2};
   Executor query_executor{2};
   std::unique_ptr<ContinuousLoop> loop;
+  // The loop once made: query threads start before it exists (a Frame-topic source needs the
+  // service's participant), so they read this instead of `loop`: a scan query arriving during
+  // start-up read the unique_ptr while Start() assigned it (a data race).
+  std::atomic<ContinuousLoop*> made_loop{nullptr};
   std::unique_ptr<PerceptionHandler> handler;
   std::unique_ptr<QueryService> service;
   std::unique_ptr<HealthPublisher> health;
@@ -108,6 +114,25 @@ struct Daemon::Impl {
       ++frames_consumed;
     }
     frame_cv.notify_all();
+  }
+
+  // Stale: the source ended or failed, or no frame reached the belief state for max(2 s, four
+  // periods) — a stalled sensor; one late frame is not staleness.
+  AnswerFreshness Freshness() const {
+    AnswerFreshness f;
+    const ContinuousLoop* l = made_loop.load();
+    if (l == nullptr) {
+      f.stale = true;
+      f.source_state = "starting";
+      return f;
+    }
+    const LoopStats s = l->stats();
+    f.frame_age_s = s.since_latest_frame_s;
+    f.source_state = s.source_state;
+    const double limit_s = std::max(2.0, 4.0 / config.rate_hz);
+    f.stale = s.since_latest_frame_s < 0 || s.since_latest_frame_s > limit_s ||
+              s.source_state == "ended" || s.source_state.rfind("error", 0) == 0;
+    return f;
   }
 
   uint64_t WaitForFrame(uint64_t seen, std::chrono::milliseconds timeout) {
@@ -202,8 +227,9 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   d->tasks = std::make_unique<TaskRegistry>(std::max(1, config.queries.workers - 1));
   context.tasks = d->tasks.get();
   context.swap_pipeline = [raw](std::shared_ptr<const Pipeline> scan) {
-    raw->loop->SetPipeline(std::move(scan));
+    if (ContinuousLoop* l = raw->made_loop.load()) l->SetPipeline(std::move(scan));
   };
+  context.freshness = [raw] { return raw->Freshness(); };
   context.wait_for_frame = [raw](uint64_t seen, std::chrono::milliseconds timeout) {
     return raw->WaitForFrame(seen, timeout);
   };
@@ -229,6 +255,7 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
       std::move(source), *d->continuous, d->loop_executor, config.rate_hz,
       config.annotator_timeout_ms,
       [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
+  d->made_loop = d->loop.get();
   SHERLOCK_ASSIGN_OR_RETURN(d->world, WorldPublisher::Create(d->service->participant()));
   d->PublishWorld();  // the restored world, before the first frame
   SHERLOCK_ASSIGN_OR_RETURN(d->health, HealthPublisher::Create(d->service->participant(), [raw] {

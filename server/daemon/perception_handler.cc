@@ -35,6 +35,7 @@ void AdoptBeliefIds(std::vector<kb::CandidateObject>& planned,
 }  // namespace
 
 void PerceptionHandler::Handle(const IncomingQuery& query, AnswerSink& sink) {
+  if (context_.freshness) sink.SetFreshness(context_.freshness());
   auto parsed = query::Parse(query.text);
   if (!parsed.ok()) {
     sink.Finish(parsed.status());

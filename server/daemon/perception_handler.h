@@ -34,6 +34,8 @@ struct PerceptionContext {
   TaskRegistry* tasks = nullptr;
   /// Makes the continuous loop run `pipeline` from its next frame on; null: its own again.
   std::function<void(std::shared_ptr<const Pipeline> pipeline)> swap_pipeline;
+  /// How fresh the belief state is now; every answer carries it. Null: not stamped.
+  std::function<AnswerFreshness()> freshness;
 };
 
 /// The matches of a description, ranked by confidence, and where they came from.
@@ -61,7 +63,8 @@ struct FoundObjects {
 ///   the experts the target needs) until (command stop) or the client goes away; each object
 ///   that comes to match in the belief state (which fuses the frames) is sent once. One scan at
 ///   a time: a second is refused (FailedPrecondition) naming the first.
-/// Answers are ranked by confidence; an empty answer says why nothing matched.
+/// Answers are ranked by confidence; an empty answer says why nothing matched. Every answer
+/// carries the freshness of the perception behind it (stale when the sensor stalled or ended).
 /// Thread-safety: Handle() runs concurrently on the query pool; it only reads snapshots.
 class PerceptionHandler final : public QueryHandler {
  public:

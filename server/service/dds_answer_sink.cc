@@ -29,6 +29,12 @@ void FillAnnotations(const std::vector<AnswerAnnotation>& in, size_t bound,
   seq._release = false;
 }
 
+void StampFreshness(const AnswerFreshness& f, sherlock_wire_Answer& answer) {
+  answer.frame_age_s = f.frame_age_s;
+  answer.stale = f.stale;
+  dds::CopyText(answer.source_state, f.source_state);
+}
+
 }  // namespace
 
 DdsAnswerSink::DdsAnswerSink(std::shared_ptr<ClientWriter> writer, const IncomingQuery& query,
@@ -72,6 +78,7 @@ bool DdsAnswerSink::Send(const AnswerObjectData& object) {
   answer.object._maximum = answer.object._length = 1;
   answer.object._buffer = &o;
   answer.object._release = false;
+  StampFreshness(freshness_, answer);
   if (dds_write(writer_->writer.get(), &answer) < 0) return false;
   ++sequence_;
   return true;
@@ -90,6 +97,7 @@ void DdsAnswerSink::Finish(const Status& status) {
   answer->status_code = static_cast<int32_t>(status.code());
   dds::CopyText(answer->status_message, status.message());
   answer->object = {};
+  StampFreshness(freshness_, *answer);
   dds_write(writer_->writer.get(), answer.get());
 }
 

@@ -21,6 +21,7 @@ class DdsAnswerSink final : public AnswerSink {
   bool Send(const AnswerObjectData& object) override;
   void Finish(const Status& status) override;
   bool ClientPresent() const override;
+  void SetFreshness(const AnswerFreshness& freshness) override { freshness_ = freshness; }
   bool finished() const { return finished_; }
   /// How many objects reached the writer.
   uint32_t sent() const { return sequence_; }
@@ -32,6 +33,7 @@ class DdsAnswerSink final : public AnswerSink {
   bool reader_matched_;
   uint32_t sequence_ = 0;
   bool finished_ = false;
+  AnswerFreshness freshness_;
 };
 
 }  // namespace sherlock

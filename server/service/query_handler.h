@@ -35,6 +35,14 @@ struct IncomingQuery {
   std::chrono::steady_clock::time_point deadline;
 };
 
+/// How fresh the perception behind an answer is: every answer sample carries it, so that a client
+/// can tell an answer from an aging belief state (the sensor stalled or its source ended).
+struct AnswerFreshness {
+  double frame_age_s = -1;   // since the latest analysed frame; -1: none yet
+  bool stale = false;        // the source is not delivering, or that frame is too old
+  std::string source_state;  // the loop's source state ("running", "stalled: ...", "ended")
+};
+
 /// Where a handler streams its answers. Send() returns false once the client is gone, so that a
 /// long answer stops early. Finish() sends the final answer; the sink sends one itself (an
 /// internal error) if a handler returns without finishing.
@@ -45,6 +53,8 @@ class AnswerSink {
   virtual void Finish(const Status& status) = 0;
   /// Whether the client is still there to receive answers (a long task asks between sends).
   virtual bool ClientPresent() const { return true; }
+  /// Stamps the answers sent from now on (a sink without the notion ignores it).
+  virtual void SetFreshness(const AnswerFreshness& /*freshness*/) {}
 };
 
 /// Answers queries. Thread-safety: Handle() runs concurrently on the service's query pool.

@@ -10,3 +10,9 @@ add_dependencies(flood_test sherlockd)
 sherlock_test(disk_full_test SOURCES ../integration/daemon_process.cc believed_objects.cc disk_full_test.cc
               LIBS sherlock::client sherlock::base LABELS release_only)
 add_dependencies(disk_full_test sherlockd)
+# The sensor stalls: answers from the belief state carry the staleness (client, CLI, Status).
+sherlock_test(stale_source_test
+              SOURCES ../integration/daemon_process.cc ../integration/camera_frames.cc
+                      stale_source_test.cc
+              LIBS sherlock::client sherlock::engine LABELS integration)
+add_dependencies(stale_source_test sherlockd sherlock)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "camera_frames.h"
 #include "daemon_process.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/sources/episode_source.h"
@@ -22,38 +23,8 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::TestDomain;
+using testing::ToCameraFrame;
 using testing::WriteConfig;
-
-// What a camera driver fills in: the rendered frame as bytes and millimetres.
-client::CameraFrame ToCameraFrame(const Frame& f) {
-  client::CameraFrame c;
-  c.sensor_id = "head_kinect";
-  c.width = static_cast<uint32_t>(f.rgb.width());
-  c.height = static_cast<uint32_t>(f.rgb.height());
-  c.fx = f.intrinsics.fx;
-  c.fy = f.intrinsics.fy;
-  c.cx = f.intrinsics.cx;
-  c.cy = f.intrinsics.cy;
-  if (f.X_WC) {
-    const Eigen::Quaterniond q(f.X_WC->rotation());
-    const Eigen::Vector3d t = f.X_WC->translation();
-    c.camera_pose_world = client::Pose{t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
-  }
-  const auto* rgb = reinterpret_cast<const uint8_t*>(f.rgb.data());
-  c.rgb.assign(rgb, rgb + 3 * f.rgb.size());
-  c.depth_mm.resize(f.depth_m.size());
-  for (size_t i = 0; i < f.depth_m.size(); ++i) {
-    const float d = f.depth_m[i];
-    c.depth_mm[i] = std::isfinite(d) ? static_cast<uint16_t>(std::lround(d * 1000)) : 0;
-  }
-  return c;
-}
-
-uint64_t NowNs() {
-  return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                   std::chrono::system_clock::now().time_since_epoch())
-                                   .count());
-}
 
 TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
   const int domain = TestDomain();
@@ -102,7 +73,7 @@ TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
   const auto give_up = std::chrono::steady_clock::now() + 60s;
   for (int i = 0; std::chrono::steady_clock::now() < give_up && world.size() < 4; ++i) {
     client::CameraFrame& f = frames[i % 2];
-    f.stamp_ns = NowNs();
+    f.stamp_ns = testing::WallClockNs();
     auto sent = publisher.value()->Publish(f);
     ASSERT_TRUE(sent.ok()) << sent.error().message;
     std::this_thread::sleep_for(200ms);

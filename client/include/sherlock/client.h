@@ -44,6 +44,12 @@ struct QueryResult {
   int status_code = 0;
   std::string status_message;
   std::uint64_t query_id = 0;
+  /// How fresh sherlockd's perception was when it answered: seconds since its latest analysed
+  /// frame (-1: none yet, or a daemon that does not say), and whether the answer comes from a
+  /// stale belief state (the sensor stalled or its source ended; source_state says which).
+  double frame_age_s = -1;
+  bool stale = false;
+  std::string source_state;
 
   bool ok() const { return status_code == 0; }
 };

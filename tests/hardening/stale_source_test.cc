@@ -1,0 +1,126 @@
+// The sensor stalls: sherlockd keeps answering from its belief state, and every answer says it
+// is stale (the age of the latest analysed frame and the source's state), through the client
+// library, the CLI and Status; once frames come again the answers are fresh again.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <thread>
+
+#include "../integration/camera_frames.h"
+#include "../integration/daemon_process.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/sources/episode_source.h"
+#include "sherlock/client.h"
+#include "sherlock/frame_publisher.h"
+
+namespace sherlock {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::BinaryPath;
+using testing::ChildProcess;
+using testing::TestDomain;
+
+// Sanitizer builds analyse a frame several times slower: their waits are scaled
+// (SHERLOCK_TEST_TIME_SCALE, set by scripts/test for the ASan and TSan stages).
+double TimeScale() {
+  const char* s = std::getenv("SHERLOCK_TEST_TIME_SCALE");
+  return s != nullptr && std::atof(s) >= 1 ? std::atof(s) : 1.0;
+}
+
+TEST(StaleSourceTest, AnswersFromTheBeliefStateSayTheyAreStaleOnceTheSensorStops) {
+  const int domain = TestDomain();
+  // 1 Hz: stale after max(2 s, four periods) = 4 s without a frame. The long annotator budget
+  // lets a sanitized daemon's slower annotators finish (they would be stopped, then disabled).
+  ChildProcess daemon(
+      {BinaryPath("sherlockd"), "--config",
+       testing::WriteConfig("source: {type: dds}\nrate_hz: 1\nannotator_timeout_ms: 3000\n"),
+       "--domain", std::to_string(domain)});
+  client::ClientOptions options;
+  options.domain_id = domain;
+  options.discovery_timeout = 30s;
+  auto publisher = client::FramePublisher::Create(options);  // first: it configures the domain
+  ASSERT_TRUE(publisher.ok()) << publisher.error().message;
+  auto connected = client::Client::Connect(options);
+  ASSERT_TRUE(connected.ok()) << connected.error().message << daemon.Output();
+  client::Client& c = *connected.value();
+  ASSERT_TRUE(publisher.value()->WaitForSubscriber(30s)) << daemon.Output();
+
+  // Before any frame: nothing to answer from, and said so.
+  const auto before = c.Query("(detect (an object))", 10s);
+  EXPECT_TRUE(before.stale) << before.status_message;
+  EXPECT_LT(before.frame_age_s, 0);
+
+  auto scene = LoadBuiltinScene("breakfast");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EpisodeSource episode(*scene);
+  auto rendered = episode.Next();
+  ASSERT_TRUE(rendered.ok()) << rendered.status();
+  client::CameraFrame frame = testing::ToCameraFrame(**rendered);
+  auto send = [&] {
+    frame.stamp_ns = testing::WallClockNs();
+    auto sent = publisher.value()->Publish(frame);
+    ASSERT_TRUE(sent.ok()) << sent.error().message;
+  };
+
+  // The camera sends at 4 Hz until the belief state holds objects.
+  client::QueryResult fresh;
+  const auto give_up = std::chrono::steady_clock::now() + 90s * TimeScale();
+  for (int i = 0; std::chrono::steady_clock::now() < give_up; ++i) {
+    send();
+    std::this_thread::sleep_for(250ms);
+    if (i % 4 != 3) continue;
+    fresh = c.Query("(detect (an object))", 10s);
+    if (fresh.ok() && !fresh.objects.empty() && !fresh.stale) break;
+  }
+  ASSERT_FALSE(fresh.objects.empty()) << fresh.status_message << daemon.Output();
+  EXPECT_FALSE(fresh.stale) << fresh.source_state;
+  EXPECT_GE(fresh.frame_age_s, 0);
+  EXPECT_LE(fresh.frame_age_s, 4.0);
+  EXPECT_EQ(fresh.source_state, "running");
+
+  // The camera stops. The belief state still answers, with the same objects, flagged stale.
+  std::this_thread::sleep_for(6s);
+  const auto stale = c.Query("(detect (an object))", 10s);
+  ASSERT_TRUE(stale.ok()) << stale.status_message;
+  EXPECT_EQ(stale.objects.size(), fresh.objects.size());
+  EXPECT_TRUE(stale.stale);
+  EXPECT_GT(stale.frame_age_s, 4.0);
+  EXPECT_EQ(stale.source_state.rfind("stalled: no frame for ", 0), 0u) << stale.source_state;
+  const auto inspected = c.Inspect(fresh.objects.front().id, {"pose"}, 10s);
+  EXPECT_TRUE(inspected.ok()) << inspected.status_message;
+  EXPECT_TRUE(inspected.stale);
+
+  // Status says so too.
+  auto health = c.ReadHealth(5s);
+  ASSERT_TRUE(health.ok()) << health.error().message;
+  EXPECT_EQ(health.value().source_state.rfind("stalled: no frame for ", 0), 0u)
+      << health.value().source_state;
+  EXPECT_GT(health.value().latest_frame_age_s, 4.0);
+
+  // And the CLI prints it under the table.
+  std::string out;
+  EXPECT_EQ(testing::RunCommand({BinaryPath("sherlock"), "query", "--domain",
+                                 std::to_string(domain), "(detect (an object))"},
+                                out, 30000),
+            0)
+      << out;
+  EXPECT_NE(out.find("stale: the latest frame was analysed "), std::string::npos) << out;
+  EXPECT_NE(out.find("(source: stalled: no frame for "), std::string::npos) << out;
+
+  // Frames again: fresh again.
+  client::QueryResult again;
+  const auto resume_limit = std::chrono::steady_clock::now() + 30s * TimeScale();
+  while (std::chrono::steady_clock::now() < resume_limit) {
+    send();
+    std::this_thread::sleep_for(250ms);
+    again = c.Query("(detect (an object))", 10s);
+    if (!again.stale) break;
+  }
+  EXPECT_FALSE(again.stale) << again.source_state;
+  EXPECT_TRUE(daemon.running());
+}
+
+}  // namespace
+}  // namespace sherlock
