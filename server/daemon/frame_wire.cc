@@ -33,7 +33,12 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
     return InvalidArgument(who + ": depth_mm has " + std::to_string(w.depth_mm._length) +
                            " values; width*height = " + std::to_string(pixels));
   }
-  if (!(w.fx > 0) || !(w.fy > 0)) return InvalidArgument(who + ": fx and fy must be positive");
+  // Finite as well: an inf focal length or a NaN centre passes a sign test and turns every
+  // point of the cloud into NaN or inf downstream (frame_sample_fuzz).
+  if (!(w.fx > 0) || !(w.fy > 0) || !std::isfinite(w.fx) || !std::isfinite(w.fy) ||
+      !std::isfinite(w.cx) || !std::isfinite(w.cy)) {
+    return InvalidArgument(who + ": fx and fy must be finite and positive, cx and cy finite");
+  }
   auto f = std::make_shared<Frame>();
   f->rgb = RgbImage(static_cast<int>(w.width), static_cast<int>(w.height));
   std::memcpy(f->rgb.data(), w.rgb._buffer, 3 * pixels);
@@ -46,8 +51,11 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
   if (w.has_pose) {
     const auto& p = w.camera_pose_world;
     Eigen::Quaterniond q(p.qw, p.qx, p.qy, p.qz);
-    if (std::abs(q.norm() - 1.0) > 1e-3) {
+    if (!(std::abs(q.norm() - 1.0) <= 1e-3)) {  // also false for NaN
       return InvalidArgument(who + ": camera_pose_world's quaternion is not of unit length");
+    }
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      return InvalidArgument(who + ": camera_pose_world's position is not finite");
     }
     Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
     X_WC.linear() = q.normalized().toRotationMatrix();

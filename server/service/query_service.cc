@@ -1,6 +1,7 @@
 #include "server/service/query_service.h"
 
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "client/dds/topics.h"
 #include "server/service/client_writers.h"
 #include "server/service/dds_answer_sink.h"
+#include "server/service/query_wire.h"
 #include "sherlock.h"  // generated from idl/sherlock.idl
 
 namespace sherlock {
@@ -39,7 +41,7 @@ struct QueryService::Impl {
   std::thread listener;
   std::vector<std::thread> workers;
 
-  std::atomic<uint64_t> received{0}, answered{0}, busy{0}, unmatched{0};
+  std::atomic<uint64_t> received{0}, answered{0}, busy{0}, unmatched{0}, dropped{0};
 
   void Listen();
   void Work();
@@ -92,18 +94,18 @@ void QueryService::Impl::Listen() {
         if (!infos[i].valid_data) continue;
         const auto& q = *static_cast<const sherlock_wire_Query*>(samples[i]);
         ++received;
+        QuerySample sample = QueryFromWire(q, options.default_deadline_ms, Clock::now());
         Job job;
-        job.query.client_id = q.client_id;
-        job.query.query_id = q.query_id;
-        job.query.text = q.text;
-        const uint32_t ms = q.deadline_ms ? q.deadline_ms : options.default_deadline_ms;
-        job.query.deadline = Clock::now() + std::chrono::milliseconds(ms);
+        job.query = std::move(sample.query);
         job.publication = infos[i].publication_handle;
-        if (job.query.client_id.empty()) continue;  // cannot be answered: no partition to reach
-        if (q.protocol_version != sherlock_wire_kProtocolVersion) {
-          Refuse(job, FailedPrecondition("protocol version " + std::to_string(q.protocol_version) +
-                                         " is not supported; this sherlockd speaks " +
-                                         std::to_string(sherlock_wire_kProtocolVersion)));
+        if (sample.verdict == QuerySampleVerdict::kDrop) {
+          if (dropped++ % 100 == 0) {
+            std::fprintf(stderr, "sherlockd: query dropped: %s\n", sample.why.message().c_str());
+          }
+          continue;
+        }
+        if (sample.verdict == QuerySampleVerdict::kRefuse) {
+          Refuse(job, sample.why);
           continue;
         }
         bool full = false;

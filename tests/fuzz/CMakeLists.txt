@@ -40,3 +40,11 @@ target_link_libraries(daemon_config_fuzz PRIVATE yaml-cpp)
 sherlock_fuzzer(pcd LIBS sherlock::engine)
 sherlock_fuzzer(png LIBS sherlock::engine)
 sherlock_fuzzer(recording LIBS sherlock::engine)
+# The sample handlers: a received Query sample becoming work (QueryFromWire + the parse), and a
+# received Frame sample becoming a frame the pipeline takes (FrameFromWire + the cloud view).
+sherlock_fuzzer(query_sample SOURCES ${PROJECT_SOURCE_DIR}/server/service/query_wire.cc
+                LIBS sherlock::query)
+target_link_libraries(query_sample_fuzz PRIVATE sherlock::base sherlock::idl)
+sherlock_fuzzer(frame_sample SOURCES ${PROJECT_SOURCE_DIR}/server/daemon/frame_wire.cc
+                LIBS sherlock::engine)
+target_link_libraries(frame_sample_fuzz PRIVATE sherlock::idl)

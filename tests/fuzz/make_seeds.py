@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Writes the seed corpora of the file-reader fuzzers (pcd, png, recording) and the daemon config
-fuzzer into corpus/<name>/. Run once when the formats change; the seeds are committed. Uses only
+"""Writes the seed corpora of the file-reader fuzzers (pcd, png, recording), the daemon config
+fuzzer and the sample-handler fuzzers (query_sample, frame_sample) into corpus/<name>/. Run once
+when the formats change; the seeds are committed. Uses only
 the standard library and protoc (Debian's protobuf-compiler, in scripts/install-deps)."""
 import os, struct, subprocess, zlib
 
@@ -117,4 +118,32 @@ put("daemon_config", "rate_out_of_range", "rate_hz: 100\n")
 put("daemon_config", "typo", "sorce: {type: scene}\n")
 put("daemon_config", "wrong_type", "rate_hz: fast\nqueries: [1, 2]\n")
 put("daemon_config", "anchors_and_tags", "a: &x {type: scene}\nsource: *x\nrate_hz: !!float 3\n")
+# --- Samples as DDS delivers them (layouts in query_sample_fuzz.cc and frame_sample_fuzz.cc).
+def query_sample(text, client="host-12-0-0000abcd", version=1, deadline=0, qid=1):
+    c = client.encode()
+    return struct.pack("<HIQB", version, deadline, qid, len(c)) + c + text.encode()
+
+
+put("query_sample", "detect", query_sample("(detect (an object (color red)))"))
+put("query_sample", "inspect", query_sample("(inspect #obj-3 :pose :color)", deadline=250, qid=7))
+put("query_sample", "track_stop", query_sample("(track (an object (id #obj-1)) (command stop))"))
+put("query_sample", "wildcard_client", query_sample("(detect (an object))", client="*"))
+put("query_sample", "empty_client", query_sample("(detect (an object))", client=""))
+put("query_sample", "old_version", query_sample("(detect (an object))", version=0))
+
+
+def frame_sample(w, h, k=(4.0, 4.0, 1.5, 1.0), pose=None, rgb=None, depth=None, payload=b""):
+    rgb = 3 * w * h if rgb is None else rgb
+    depth = w * h if depth is None else depth
+    p = pose or (0, 0, 0, 0, 0, 0, 1)
+    return (struct.pack("<HHH", 1, w, h) + struct.pack("<4d", *k) + struct.pack("<B", pose is not None)
+            + struct.pack("<7d", *p) + struct.pack("<II", rgb, depth) + payload)
+
+
+put("frame_sample", "valid_4x3", frame_sample(4, 3, payload=bytes([200, 30, 40, 0xe8, 0x03])))
+put("frame_sample", "with_pose", frame_sample(4, 3, pose=(0.1, 0.2, 1.3, 0, 0, 0.7071, 0.7071),
+                                             payload=b"\x10\x27"))
+put("frame_sample", "rgb_short", frame_sample(4, 3, rgb=35))
+put("frame_sample", "too_large", frame_sample(641, 480))
+put("frame_sample", "zero_focal", frame_sample(2, 2, k=(0.0, 4.0, 1.0, 1.0)))
 print("seeds written under", os.path.join(here, "corpus"))

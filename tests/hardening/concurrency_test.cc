@@ -1,0 +1,184 @@
+// The daemon's threads meeting, without DDS, for ThreadSanitizer (scripts/test runs this under
+// TSan): query workers read the continuous loop's latest Cas and stats and swap its pipeline
+// while it runs; several query workers run planned pipelines on one Executor at once; query
+// workers read belief-state snapshots while the loop integrates and persists.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "../engine/pipeline/test_annotators.h"
+#include "engine/belief/belief_state.h"
+#include "engine/pipeline/executor.h"
+#include "server/daemon/continuous_loop.h"
+
+namespace sherlock {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::shared_ptr<const Frame> TinyFrame(int64_t stamp_ns = 0) {
+  auto f = std::make_shared<Frame>();
+  f->intrinsics = {10, 10, 2, 2, 4, 4};
+  f->depth_m = DepthImage(4, 4, 1.0f);
+  f->rgb = RgbImage(4, 4);
+  f->stamp_ns = stamp_ns;
+  return f;
+}
+
+Pipeline Build(const std::vector<std::string>& names) {
+  PipelineSpec spec{"test", {}};
+  for (const auto& n : names) spec.steps.push_back({n, {}});
+  auto p = Pipeline::Build(testing::TestRegistry(), spec);
+  EXPECT_TRUE(p.ok()) << p.status();
+  return std::move(p).value();
+}
+
+// An endless camera of tiny frames.
+class TinySource final : public FrameSource {
+ public:
+  Result<std::shared_ptr<const Frame>> Next() override { return TinyFrame(++n_); }
+  std::string Describe() const override { return "tiny frames"; }
+
+ private:
+  int64_t n_ = 0;
+};
+
+// Reads what a query worker reads of a Cas: every hypothesis and its annotations.
+size_t ReadCas(const Cas& cas) {
+  size_t n = 0;
+  for (const auto& h : cas.hypotheses()) {
+    for (const auto& a : h.annotations().All()) n += a->Fields().size();
+  }
+  return n;
+}
+
+TEST(LoopConcurrency, QueryThreadsReadTheLoopAndSwapItsPipelineWhileItRuns) {
+  const Pipeline own = Build({"FrameLevel", "Generator", "MarkerX", "MarkerY", "NeedsX"});
+  auto scan = std::make_shared<const Pipeline>(Build({"Generator", "MarkerX"}));
+  Executor executor(2);
+  std::atomic<int> consumed{0};
+  ContinuousLoop loop(std::make_unique<TinySource>(), own, executor, 100.0, 500,
+                      [&](const std::shared_ptr<const Cas>& cas, const FrameReport& report) {
+                        EXPECT_TRUE(report.ok());
+                        EXPECT_GT(ReadCas(*cas), 0u);
+                        ++consumed;
+                      });
+  loop.Start();
+  std::atomic<bool> stop{false};
+  std::atomic<size_t> read{0};
+  std::vector<std::thread> queries;
+  for (int t = 0; t < 2; ++t) {
+    queries.emplace_back([&, t] {
+      for (int i = 0; !stop; ++i) {
+        if (const auto cas = loop.latest()) read += ReadCas(*cas);
+        const LoopStats s = loop.stats();
+        EXPECT_LE(s.frames, s.iterations);
+        if (t == 0 && i % 8 == 0) loop.SetPipeline(i % 16 == 0 ? scan : nullptr);
+        std::this_thread::sleep_for(1ms);
+      }
+    });
+  }
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while (consumed < 40 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(10ms);
+  }
+  stop = true;
+  for (auto& q : queries) q.join();
+  loop.Stop();
+  EXPECT_GE(consumed, 40);
+  EXPECT_GT(read, 0u);
+  EXPECT_EQ(loop.stats().frames, static_cast<uint64_t>(consumed));
+}
+
+TEST(ExecutorConcurrency, PlannedPipelinesOfSeveralQueriesShareOneExecutor) {
+  const Pipeline p = Build({"FrameLevel", "Generator", "MarkerX", "MarkerY", "NeedsX"});
+  Executor executor(2);
+  std::vector<std::thread> workers;
+  std::atomic<int> ok{0};
+  for (int t = 0; t < 3; ++t) {
+    workers.emplace_back([&] {
+      for (int round = 0; round < 20; ++round) {
+        Cas cas(TinyFrame());
+        if (executor.Run(p, cas).ok() && ReadCas(cas) == 9u) ++ok;
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  EXPECT_EQ(ok, 60);
+}
+
+// Three objects 0.3 m apart, seen by a camera 1.5 m away (world z up).
+CameraView View(int64_t stamp_ns) {
+  CameraView view;
+  Eigen::Matrix3d R_WC;
+  R_WC.col(0) = Eigen::Vector3d::UnitX();
+  R_WC.col(1) = -Eigen::Vector3d::UnitZ();
+  R_WC.col(2) = Eigen::Vector3d::UnitY();
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() = R_WC;
+  X_WC.translation() = Eigen::Vector3d(0, -1.5, 0);
+  view.X_WC = X_WC;
+  view.stamp_ns = stamp_ns;
+  return view;
+}
+
+std::vector<Observation> Seen(int frame) {
+  std::vector<Observation> out;
+  for (int i = 0; i < 3; ++i) {
+    Observation o;
+    o.hypothesis_id = i;
+    o.position_W = Eigen::Vector3d(0.3 * (i - 1), 0.001 * (frame % 5), 0);
+    o.extent_m = Eigen::Vector3d::Constant(0.1);
+    o.histogram.assign(kFallbackHistogramBins, 0.0);
+    o.histogram[static_cast<size_t>(10 * i)] = 1.0;
+    out.push_back(o);
+  }
+  return out;
+}
+
+TEST(BeliefConcurrency, SnapshotsAreReadWhileTheLoopIntegratesAndPersists) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("sherlock-belief-concurrency-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  BeliefStateOptions options;
+  options.persist_dir = dir.string();
+  auto state = BeliefState::Open(options);
+  ASSERT_TRUE(state.ok()) << state.status();
+  BeliefState& belief = **state;
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> readers;
+  std::atomic<int> confirmed_seen{0};
+  for (int t = 0; t < 2; ++t) {
+    readers.emplace_back([&] {
+      uint64_t last_version = 0;
+      while (!stop) {
+        const auto snapshot = belief.Snapshot();
+        EXPECT_GE(snapshot->version(), last_version);
+        last_version = snapshot->version();
+        for (const auto& o : snapshot->Confirmed()) {
+          EXPECT_FALSE(o->id.empty());
+          EXPECT_TRUE(o->position_W.allFinite());
+        }
+        if (snapshot->CountConfirmed() == 3) ++confirmed_seen;
+      }
+    });
+  }
+  constexpr int64_t kSecond = 1'000'000'000;
+  for (int frame = 0; frame < 200; ++frame) {
+    belief.Integrate(Seen(frame), View(frame * kSecond / 10));
+    ASSERT_TRUE(belief.Acknowledge().ok());
+  }
+  stop = true;
+  for (auto& r : readers) r.join();
+  EXPECT_EQ(belief.Snapshot()->CountConfirmed(), 3);
+  EXPECT_GT(confirmed_seen, 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sherlock
