@@ -134,8 +134,32 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
   return ParseSceneYaml(y.str(), "paper-episode-" + std::to_string(spec.objects));
 }
 
+namespace {
+
+void TraceFrame(const Cas& cas, const UpdateReport& report, std::vector<std::string>* trace) {
+  char line[160];
+  std::snprintf(line, sizeof(line), "t=%.2f %s: %d observations, %d created, %d missed, %d gone",
+                cas.frame().stamp_ns * 1e-9, FrameVerdictName(report.verdict), report.observations,
+                report.created, report.missed, report.disappeared);
+  trace->push_back(line);
+  if (report.verdict != FrameVerdict::kUse) return;
+  for (const Observation& obs : ObservationsOf(cas)) {
+    std::string to = "- (outside the region)";
+    for (const auto& [hypothesis, id] : report.assignments) {
+      if (hypothesis == obs.hypothesis_id) to = id;
+    }
+    std::string words;
+    for (const ExpertVote& vote : obs.votes) words += " " + vote.source + "=" + vote.value;
+    trace->push_back("  " + At(obs.position_W) + " bottom " + std::to_string(obs.bottom_z_W) +
+                     words + " -> " + to);
+  }
+}
+
+}  // namespace
+
 Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
-                                  const BeliefStateOptions& options) {
+                                  const BeliefStateOptions& options,
+                                  std::vector<std::string>* trace) {
   auto opened = BeliefState::Open(options);
   if (!opened.ok()) return opened.status();
   BeliefState& belief = **opened;
@@ -155,12 +179,28 @@ Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
     FrameReport report = executor.Run(pipeline, cas);
     if (!report.ok()) return report.FirstError().WithContext(scene.name);
     ++outcome.frames;
-    if (belief.Update(cas).verdict == FrameVerdict::kUse) ++outcome.frames_used;
+    const UpdateReport update = belief.Update(cas);
+    if (update.verdict == FrameVerdict::kUse) ++outcome.frames_used;
+    if (trace != nullptr) TraceFrame(cas, update, trace);
   }
   const auto snapshot = belief.Snapshot();
   outcome.believed_objects = snapshot->CountConfirmed();
   outcome.true_objects = static_cast<int>(source.scene().objects.size());
   ScoreAgainstTruth(source.scene(), *snapshot, &outcome);
+  if (trace != nullptr) {
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+      trace->push_back("truth " + scene.objects[i].id + " from " +
+                       At(scene.objects[i].X_WO.translation()) + " to " +
+                       At(source.scene().objects[i].X_WO.translation()));
+    }
+    for (const auto& object : snapshot->Confirmed()) {
+      trace->push_back("belief " + object->id + " at " + At(object->position_W) + ", " +
+                       std::to_string(object->observations) + " observations, seen " +
+                       std::to_string(object->first_seen_ns * 1e-9) + "-" +
+                       std::to_string(object->last_seen_ns * 1e-9) + " s" +
+                       (object->disappeared ? ", disappeared" : ""));
+    }
+  }
   return outcome;
 }
 

@@ -46,8 +46,11 @@ struct EpisodeOutcome {
 };
 
 /// Plays `scene` through `pipeline` (the continuous pipeline) into a fresh belief state with
-/// `options`. Ground truth is read only after the run, to score it.
+/// `options`. Ground truth is read only after the run, to score it. With `trace`, one line per
+/// frame (time, verdict) and per observation (position, lowest point, votes, the object it went
+/// to), then the true objects' first and last places: to find where a spurious object came from.
 Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
-                                  const BeliefStateOptions& options);
+                                  const BeliefStateOptions& options,
+                                  std::vector<std::string>* trace = nullptr);
 
 }  // namespace sherlock

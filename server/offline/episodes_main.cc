@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_flag("--explain", explain,
                "after each run, name the true objects missing from the belief state and the "
                "spurious belief objects (scored against ground truth after the run)");
+  std::string trace_path;
+  app.add_option("--trace", trace_path,
+                 "write every frame's observations and the objects they went to, both runs, to "
+                 "this file (with the true objects' places, after the run)");
   int only = 0;
   app.add_option("--only", only, "run only the episode with this many objects (9, 15, 20, 25)");
   CLI11_PARSE(app, argc, argv);
@@ -61,12 +65,27 @@ int main(int argc, char** argv) {
     BeliefStateOptions off = on;
     off.filters.blur = off.filters.camera_motion = off.filters.static_scene = false;
     off.filters.region_of_interest = false;
-    auto with_off = RunEpisode(*scene, *pipeline, off);
-    auto with_on = RunEpisode(*scene, *pipeline, on);
+    std::vector<std::string> trace_off, trace_on;
+    const bool tracing = !trace_path.empty();
+    auto with_off = RunEpisode(*scene, *pipeline, off, tracing ? &trace_off : nullptr);
+    auto with_on = RunEpisode(*scene, *pipeline, on, tracing ? &trace_on : nullptr);
     if (!with_off.ok() || !with_on.ok()) {
       std::fprintf(stderr, "sherlock episodes: %s\n",
                    (with_off.ok() ? with_on.status() : with_off.status()).ToString().c_str());
       return 1;
+    }
+    if (tracing) {
+      std::FILE* file = std::fopen(trace_path.c_str(), episodes == 1 ? "w" : "a");
+      if (file == nullptr) {
+        std::fprintf(stderr, "sherlock episodes: %s: cannot write\n", trace_path.c_str());
+        return 2;
+      }
+      for (const auto* lines : {&trace_off, &trace_on}) {
+        std::fprintf(file, "== %d objects, filters %s\n", episode.objects,
+                     lines == &trace_off ? "off" : "on");
+        for (const std::string& line : *lines) std::fprintf(file, "%s\n", line.c_str());
+      }
+      std::fclose(file);
     }
     if (explain) {
       for (const auto* run : {&*with_off, &*with_on}) {
