@@ -7,10 +7,14 @@
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
 #include "annotators/experts/box_grasp_points.h"
+#include "annotators/experts/classifier.h"
 #include "annotators/experts/container_opening.h"
 #include "annotators/experts/handle_detector.h"
+#include "annotators/experts/model_alignment.h"
+#include "annotators/experts/orb_keypoints.h"
 #include "annotators/experts/sac_model_fitter.h"
 #include "annotators/experts/transparent_objects.h"
+#include "annotators/experts/vfh_descriptor.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
@@ -43,6 +47,10 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<HandleDetectorAnnotator>();
   registry.Register<BoxGraspPointsAnnotator>();
   registry.Register<TransparentObjectsAnnotator>();
+  registry.Register<VfhDescriptorAnnotator>();
+  registry.Register<OrbKeypointsAnnotator>();
+  registry.Register<ClassifierAnnotator>();
+  registry.Register<ModelAlignmentAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -39,7 +39,9 @@ list(FILTER daemon_sources EXCLUDE REGEX "_main\\.cc$")
 sherlock_library(daemon SOURCES ${daemon_sources})
 target_link_libraries(sherlock_daemon PUBLIC sherlock::server sherlock::service sherlock::query
                                              sherlock::kb sherlock::belief
-                                      PRIVATE yaml-cpp)
+                                      PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs)
+# sherlock snapshot: the daemon draws and PNG-encodes the latest frame (server/daemon/snapshot_image).
+target_include_directories(sherlock_daemon SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_executable(sherlockd daemon/sherlockd_main.cc)
 sherlock_warnings(sherlockd)
 target_link_libraries(sherlockd PRIVATE sherlock::daemon CLI11::CLI11)
@@ -49,6 +51,9 @@ sherlock_helper(episodes offline/episodes_main.cc)
 target_link_libraries(sherlock-episodes PRIVATE sherlock::belief)
 sherlock_helper(fusion offline/fusion_main.cc)
 target_link_libraries(sherlock-fusion PRIVATE sherlock::belief)
+# sherlock train: classifier models for the Classifier annotator (annotators/experts).
+sherlock_helper(train offline/train_main.cc)
+target_compile_definitions(sherlock-train PRIVATE SHERLOCK_DEFAULT_DATA_DIR="${SHERLOCK_DEFAULT_DATA_DIR}")
 # sherlock record / replay: the Frame topic to and from a recording file.
 sherlock_helper(record daemon/record_main.cc)
 target_link_libraries(sherlock-record PRIVATE sherlock::daemon)

@@ -6,7 +6,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/parse_command.cc)
 endif()
 
 add_executable(sherlock main.cc dispatch.cc query_command.cc world_commands.cc
-                        task_commands.cc)
+                        task_commands.cc info_commands.cc progress.cc helper_progress.cc)
 sherlock_warnings(sherlock)
 target_link_libraries(sherlock PRIVATE sherlock::client CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sherlock_cli_parse)

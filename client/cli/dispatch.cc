@@ -14,10 +14,10 @@ namespace sherlock::cli {
 const std::vector<HelperCommand>& HelperCommands() {
   static const std::vector<HelperCommand> commands{
       {"pipeline", "run a pipeline in-process on a frame and print per-annotator times"},
-      {"annotators", "list the registered annotators and their descriptors (offline)"},
       {"evaluate", "score the continuous pipeline's hypotheses against the mOSD human labels"},
       {"episodes", "the paper's pick-and-place episodes table: belief-state sizes, filters off/on"},
       {"fusion", "learn the experts' reliabilities; fused vs single-expert accuracy (offline)"},
+      {"train", "train a classifier model (k-NN, SVM, random forest) for the Classifier"},
       {"kb", "inspect ontologies: classes, sub/superclasses, restrictions, instances (offline)"},
       {"plan", "plan the pipeline a query needs and say why each annotator is in it (offline)"},
       {"analyze", "run a pipeline in-process on one input and print its hypotheses as JSON"},

@@ -151,6 +151,33 @@ struct GraspPoints final : AnnotationOf<GraspPoints> {
   }
 };
 
+/// Viewpoint Feature Histogram of the hypothesis's points with normals (PCL's VFH, Rusu et al.):
+/// 308 bins (f1, f2, f3, distance and viewpoint components), normalised to sum to 1 so that
+/// hypotheses of different point counts compare.
+struct VfhDescriptor final : AnnotationOf<VfhDescriptor> {
+  static constexpr std::string_view kTypeName = "VfhDescriptor";
+  std::vector<double> histogram;
+  FieldList Fields() const override { return {{"histogram", histogram}}; }
+};
+
+/// Image keypoints inside the hypothesis's region with their binary descriptors (ORB: 32 bytes
+/// each), full-resolution pixel coordinates.
+struct Keypoints final : AnnotationOf<Keypoints> {
+  static constexpr std::string_view kTypeName = "Keypoints";
+  std::vector<Eigen::Vector2f> points_px;
+  std::vector<float> sizes_px;
+  std::vector<float> angles_deg;
+  int descriptor_bytes = 0;
+  std::vector<uint8_t> descriptors;  // points_px.size() rows of descriptor_bytes bytes
+  FieldList Fields() const override {
+    std::vector<double> flat;
+    for (const auto& p : points_px) flat.insert(flat.end(), {p.x(), p.y()});
+    return {{"count", static_cast<double>(points_px.size())},
+            {"points", flat},
+            {"descriptor_bytes", static_cast<double>(descriptor_bytes)}};
+  }
+};
+
 /// The 3D cluster a hypothesis came from: point count, centroid and the support it stands on.
 struct Cluster final : AnnotationOf<Cluster> {
   static constexpr std::string_view kTypeName = "Cluster";

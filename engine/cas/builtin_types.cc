@@ -95,6 +95,14 @@ void RegisterBuiltinTypes(TypeSystem& types) {
                             {{"on", "string", "", "handle or faces"},
                              {"points", "vector", "m", "x y z per point, camera frame"},
                              {"approach", "vector", "", "unit approach direction per point"}}});
+  types.RegisterAnnotation({"VfhDescriptor",
+                            "viewpoint feature histogram of the points with normals (PCL VFH)",
+                            {{"histogram", "vector", "", "308 bins summing to 1"}}});
+  types.RegisterAnnotation({"Keypoints",
+                            "image keypoints with binary descriptors (ORB)",
+                            {{"count", "number", "", "keypoints found"},
+                             {"points", "vector", "px", "x y per keypoint"},
+                             {"descriptor_bytes", "number", "", "bytes per descriptor"}}});
   types.RegisterAnnotation({"Cluster",
                             "3D cluster the hypothesis came from",
                             {{"centroid", "vector", "m", "centroid, camera frame"},

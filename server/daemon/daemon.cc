@@ -16,14 +16,17 @@
 #include "kb/knowledge_base.h"
 #include "kb/robot/robot_description.h"
 #include "server/common/paths.h"
+#include "server/daemon/annotator_publisher.h"
 #include "server/daemon/continuous_loop.h"
 #include "server/daemon/dds_frame_source.h"
 #include "server/daemon/fault_injection.h"
 #include "server/daemon/perception_handler.h"
+#include "server/daemon/snapshot_image.h"
 #include "server/daemon/source_factory.h"
 #include "server/daemon/world_objects.h"
 #include "server/service/health_publisher.h"
 #include "server/service/query_service.h"
+#include "server/service/snapshot_service.h"
 #include "server/service/world_publisher.h"
 
 namespace sherlock {
@@ -79,6 +82,8 @@ struct Daemon::Impl {
   std::unique_ptr<PerceptionHandler> handler;
   std::unique_ptr<QueryService> service;
   std::unique_ptr<HealthPublisher> health;
+  std::unique_ptr<AnnotatorPublisher> annotators;
+  std::unique_ptr<SnapshotService> snapshots;
   std::string source_name;
   // Frames that reached the belief state, for tasks that follow every frame.
   std::mutex frame_mu;
@@ -133,6 +138,18 @@ struct Daemon::Impl {
     f.stale = s.since_latest_frame_s < 0 || s.since_latest_frame_s > limit_s ||
               s.source_state == "ended" || s.source_state.rfind("error", 0) == 0;
     return f;
+  }
+
+  // `sherlock snapshot`: the latest analysed frame with its hypotheses drawn, on the snapshot
+  // service's thread (the loop only swaps the shared pointer).
+  Result<SnapshotImage> RenderLatest() {
+    LatestAnalysis copy;
+    {
+      std::lock_guard lock(latest_mu);
+      copy = latest;
+    }
+    if (copy.cas == nullptr) return FailedPrecondition("sherlockd has not analysed a frame yet");
+    return RenderSnapshot(*copy.cas, copy.assignments);
   }
 
   uint64_t WaitForFrame(uint64_t seen, std::chrono::milliseconds timeout) {
@@ -270,6 +287,12 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
                               r.median_ms = l.median_ms;
                               return r;
                             }));
+  SHERLOCK_ASSIGN_OR_RETURN(d->annotators,
+                            AnnotatorPublisher::Create(d->service->participant(), registry,
+                                                       d->continuous_spec));
+  SHERLOCK_ASSIGN_OR_RETURN(d->snapshots,
+                            SnapshotService::Create(d->service->participant(),
+                                                    [raw] { return raw->RenderLatest(); }));
   d->loop->Start();
   return std::unique_ptr<Daemon>(new Daemon(std::move(d)));
 }
@@ -277,6 +300,8 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
 Daemon::~Daemon() {
   impl_->tasks->StopAll();  // running tracks end, so that the service can finish its queries
   impl_->health.reset();
+  impl_->snapshots.reset();  // its entities live in the service's participant
+  impl_->annotators.reset();
   {
     std::lock_guard lock(impl_->world_mu);
     impl_->world.reset();  // before the participant it lives in goes with the service

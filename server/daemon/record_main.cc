@@ -1,6 +1,8 @@
 // sherlock-record (`sherlock record FILE`): records the frames on the Frame topic to a recording
 // file (engine/recording) that `sherlock replay` and a daemon's recording source play back.
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
@@ -24,7 +26,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--domain", domain, "DDS domain (default: $SHERLOCK_DDS_DOMAIN or 0)");
+  bool progress = false;
+  app.add_flag("--progress", progress,
+               "a progress line a second on stderr (default: when stderr is a terminal)");
   CLI11_PARSE(app, argc, argv);
+  progress = progress || ::isatty(STDERR_FILENO) == 1;
 
   sigset_t stop_signals;  // blocked before DDS makes threads; polled below
   sigemptyset(&stop_signals);
@@ -79,7 +85,7 @@ int main(int argc, char** argv) {
       if (!s.ok())
         std::fprintf(stderr, "sherlock record: frame skipped: %s\n", s.ToString().c_str());
     }
-    if (std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(1)) {
+    if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(1)) {
       std::fprintf(stderr, "sherlock record: %d frames recorded\n", written);
       last_progress = std::chrono::steady_clock::now();
     }

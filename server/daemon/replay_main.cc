@@ -1,6 +1,8 @@
 // sherlock-replay (`sherlock replay FILE`): plays a recording onto the Frame topic, as a camera
 // driver would publish it, so that a daemon with `source: {type: dds}` perceives it.
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -28,7 +30,11 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain (default: $SHERLOCK_DDS_DOMAIN or 0)");
   app.add_option("--wait-ms", wait_ms, "how long to wait for a daemon's frame reader")
       ->capture_default_str();
+  bool progress = false;
+  app.add_flag("--progress", progress,
+               "a progress line a second on stderr (default: when stderr is a terminal)");
   CLI11_PARSE(app, argc, argv);
+  progress = progress || ::isatty(STDERR_FILENO) == 1;
 
   ReplayOptions options;
   options.speed = speed;
@@ -96,7 +102,7 @@ int main(int argc, char** argv) {
       return 3;
     }
     ++sent;
-    if (std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(1)) {
+    if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(1)) {
       std::fprintf(stderr, "sherlock replay: %lld frames sent\n", static_cast<long long>(sent));
       last_progress = std::chrono::steady_clock::now();
     }

@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "sherlock/annotators.h"
 #include "sherlock/expected.h"
+#include "sherlock/snapshot.h"
 #include "sherlock/types.h"
 #include "sherlock/world.h"
 
@@ -168,6 +170,16 @@ class Client {
 
   /// The daemon's latest health report (it publishes one a second), waiting up to `timeout`.
   Expected<Health> ReadHealth(std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
+
+  /// The daemon's annotator registry with every descriptor (published once at its start-up),
+  /// waiting up to `timeout` for it.
+  Expected<AnnotatorCatalog> ReadAnnotators(
+      std::chrono::milliseconds timeout = std::chrono::milliseconds(3000));
+
+  /// Asks for the latest analysed frame with its hypotheses and their labels drawn, as PNG,
+  /// waiting up to `timeout`. kFailedPrecondition when the daemon has analysed no frame yet.
+  Expected<Snapshot> TakeSnapshot(
+      std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
 
   /// The world state as the daemon publishes it now (objects ordered by id), waiting up to
   /// `timeout` for it to arrive in full.
