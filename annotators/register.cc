@@ -7,14 +7,16 @@
 #include "annotators/annotation/location_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
 #include "annotators/experts/box_grasp_points.h"
-#include "annotators/experts/classifier.h"
+#include "annotators/experts/cap_detector.h"
 #include "annotators/experts/container_opening.h"
+#include "annotators/experts/cup_handle.h"
+#include "annotators/experts/facing_count.h"
 #include "annotators/experts/handle_detector.h"
-#include "annotators/experts/model_alignment.h"
-#include "annotators/experts/orb_keypoints.h"
 #include "annotators/experts/sac_model_fitter.h"
+#include "annotators/experts/shelf_floors.h"
+#include "annotators/experts/shelf_label_strips.h"
+#include "annotators/experts/shelf_separators.h"
 #include "annotators/experts/transparent_objects.h"
-#include "annotators/experts/vfh_descriptor.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
@@ -47,10 +49,12 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<HandleDetectorAnnotator>();
   registry.Register<BoxGraspPointsAnnotator>();
   registry.Register<TransparentObjectsAnnotator>();
-  registry.Register<VfhDescriptorAnnotator>();
-  registry.Register<OrbKeypointsAnnotator>();
-  registry.Register<ClassifierAnnotator>();
-  registry.Register<ModelAlignmentAnnotator>();
+  registry.Register<ShelfFloorsAnnotator>();
+  registry.Register<ShelfSeparatorsAnnotator>();
+  registry.Register<ShelfLabelStripsAnnotator>();
+  registry.Register<FacingCountAnnotator>();
+  registry.Register<CapDetectorAnnotator>();
+  registry.Register<CupHandleAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

@@ -83,6 +83,15 @@ Eigen::Isometry3d Pose(double x, double y, double z, double yaw_deg) {
   return X;
 }
 
+// A shelf floor's extent front to back (world y; the shelf faces -y) and its separators' colour
+// (empty: none).
+struct ShelfFloorInfo {
+  double front_y = 0, back_y = 0;
+  std::string separator_color;
+};
+
+constexpr double kSeparatorHeight = 0.05;
+
 class Builder {
  public:
   explicit Builder(std::string origin) : origin_(std::move(origin)) {}
@@ -218,6 +227,8 @@ class Builder {
     const std::string tag_color = Text(s, "price_tags", where, "");
     if (!tag_color.empty()) Color(s, "price_tags", where);
     const double tag_spacing = Number(s, "tag_spacing", where, 0.3);
+    const std::string separator_color = Text(s, "separators", where, "");
+    if (!separator_color.empty()) Color(s, "separators", where);
     for (size_t k = 0; k < floors.size(); ++k) {
       double z = 0;
       try {
@@ -227,6 +238,9 @@ class Builder {
       }
       AddFurniture("ShelfFloor", color, {c.x(), c.y(), z - 0.01}, {size.x(), size.y(), 0.02}, true);
       AddSurface(id + "/" + std::to_string(k), z);
+      // The floor's inner depth: from its front edge to the back panel's front face.
+      shelf_floors_[id + "/" + std::to_string(k)] = {c.y() - size.y() / 2,
+                                                     c.y() + size.y() / 2 - 0.01, separator_color};
       if (tag_color.empty()) continue;
       // Price tags: thin strips with barcodes hanging from each floor's front edge.
       for (double x = c.x() - size.x() / 2 + tag_spacing / 2; x < c.x() + size.x() / 2;
@@ -293,19 +307,70 @@ class Builder {
     }
     int count = 1;
     Eigen::Vector2d step = Eigen::Vector2d::Zero();
+    std::vector<int> rows;  // products one behind the other in each facing; empty: one
     if (const YAML::Node f = n["facings"]) {
       count = static_cast<int>(Number(f, "count", where + ".facings"));
       step = Vector(f, "step", where + ".facings", 2);
       if (count < 1 || count > 100) Fail(where + ".facings", "'count' must be in 1..100");
+      if (f["rows"]) rows = Rows(f["rows"], count, where + ".facings");
+    }
+    const auto floor = shelf_floors_.find(on);
+    if (!rows.empty() && floor == shelf_floors_.end()) {
+      Fail(where + ".facings", "'rows' needs the object on a shelf floor (on: shelf/k)");
     }
     for (int k = 0; k < count; ++k) {
-      SceneObject copy = o;
-      if (count > 1) copy.id = o.id + "#" + std::to_string(k);
       const Eigen::Vector2d xy = at + k * step;
-      copy.X_WO = Pose(xy.x(), xy.y(), base_z + o.extent_m.z() / 2, yaw);
-      copy.label = static_cast<uint16_t>(scene_.objects.size() + 1);
-      if (copy.label >= kFurnitureLabelBase) Fail(where, "too many objects (at most 999)");
-      scene_.objects.push_back(copy);
+      const int depth = rows.empty() ? 1 : rows[k];
+      for (int j = 0; j < depth; ++j) {
+        SceneObject copy = o;
+        if (count > 1) copy.id = o.id + "#" + std::to_string(k);
+        if (j > 0) copy.id += "/" + std::to_string(j);
+        // With rows the facing is filled from the back panel forwards (shoppers take from the
+        // front); copy j = 0 is the front one.
+        const double y =
+            rows.empty() ? xy.y() : floor->second.back_y - (depth - j - 0.5) * o.extent_m.y();
+        copy.X_WO = Pose(xy.x(), y, base_z + o.extent_m.z() / 2, yaw);
+        copy.label = static_cast<uint16_t>(scene_.objects.size() + 1);
+        if (copy.label >= kFurnitureLabelBase) Fail(where, "too many objects (at most 999)");
+        scene_.objects.push_back(copy);
+      }
+    }
+    if (floor != shelf_floors_.end() && !floor->second.separator_color.empty() && count > 1) {
+      AddSeparators(o, floor->second, at, step, count, base_z, where);
+    }
+  }
+
+  std::vector<int> Rows(const YAML::Node& r, int count, const std::string& where) {
+    if (!r.IsSequence() || static_cast<int>(r.size()) != count) {
+      Fail(where, "'rows' must be a list of `count` (" + std::to_string(count) + ") numbers");
+    }
+    std::vector<int> rows;
+    for (size_t k = 0; k < r.size(); ++k) {
+      int v = -1;
+      try {
+        v = r[k].as<int>();
+      } catch (const YAML::Exception&) {
+      }
+      if (v < 0 || v > 50) Fail(where, "rows[" + std::to_string(k) + "] must be in 0..50");
+      rows.push_back(v);
+    }
+    return rows;
+  }
+
+  // Product separators: thin plates from the floor's front edge to its back between neighbouring
+  // facings and at both ends of the run, as wide as the gap allows (at most 1 cm).
+  void AddSeparators(const SceneObject& o, const ShelfFloorInfo& floor, const Eigen::Vector2d& at,
+                     const Eigen::Vector2d& step, int count, double base_z,
+                     const std::string& where) {
+    const double gap = std::abs(step.x()) - o.extent_m.x();
+    if (gap <= 0.004) Fail(where, "separators need a gap of more than 4 mm between the facings");
+    const double width = std::min(0.01, 0.6 * gap);
+    const double depth = floor.back_y - floor.front_y;
+    for (int k = 0; k <= count; ++k) {
+      const double x = at.x() + (k - 0.5) * step.x();
+      AddFurniture("Separator", floor.separator_color,
+                   {x, (floor.front_y + floor.back_y) / 2, base_z + kSeparatorHeight / 2},
+                   {width, depth, kSeparatorHeight}, true);
     }
   }
 
@@ -373,6 +438,7 @@ class Builder {
   Scene scene_;
   std::string first_surface_;               // where objects without `on:` stand
   std::map<std::string, double> surfaces_;  // support surface name -> its height (world z)
+  std::map<std::string, ShelfFloorInfo> shelf_floors_;  // "shelf/k" -> its depth, separators
   int furniture_labels_ = 0;
 };
 

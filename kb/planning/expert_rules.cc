@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 
 #include "kb/ontology/vocabulary.h"
 
@@ -127,6 +128,20 @@ bool RuleApplies(const KnowledgeBase& kb, const ExpertRule& rule, const Inspecte
   }
   if (why != nullptr) *why = reason;
   return true;
+}
+
+std::optional<std::array<double, 3>> ProductSize(const KnowledgeBase& kb, ClassId cls) {
+  std::array<double, 3> size{};
+  const char* names[] = {"productWidth", "productDepth", "productHeight"};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<std::string> literals;
+    Collect(kb.ontology(), cls, Property(kb.ontology(), names[k]), &literals, nullptr);
+    if (literals.empty()) return std::nullopt;
+    char* end = nullptr;
+    size[k] = std::strtod(literals.front().c_str(), &end);
+    if (end == literals.front().c_str() || !(size[k] > 0)) return std::nullopt;
+  }
+  return size;
 }
 
 }  // namespace sherlock::kb

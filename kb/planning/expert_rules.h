@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,5 +48,10 @@ struct InspectedObject {
 /// class's shape or a perceived shape is below one of the rule's shapes. `why` says how.
 bool RuleApplies(const KnowledgeBase& kb, const ExpertRule& rule, const InspectedObject& object,
                  std::string* why);
+
+/// The size of one product of `cls` in metres (width across a shelf front, depth into the shelf,
+/// height): sk:productWidth, sk:productDepth and sk:productHeight of expert_knowledge.ttl, own or
+/// inherited. Nullopt unless all three are given as positive numbers.
+std::optional<std::array<double, 3>> ProductSize(const KnowledgeBase& kb, ClassId cls);
 
 }  // namespace sherlock::kb

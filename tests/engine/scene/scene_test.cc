@@ -64,16 +64,46 @@ TEST(BuiltinScenes, BreakfastHasThePapersObjects) {
   EXPECT_EQ(handles, 3);
 }
 
-TEST(BuiltinScenes, ShelfHasFacingsAndPriceTags) {
+TEST(BuiltinScenes, ShelfHasFacingsSeparatorsAndPriceTags) {
   auto scene = LoadBuiltinScene("supermarket-shelf");
   ASSERT_TRUE(scene.ok()) << scene.status();
-  int cans = 0, tags = 0;
+  int cans = 0, tags = 0, separators = 0;
   for (const auto& o : scene->objects) cans += o.class_name == "Can";
-  for (const auto& f : scene->furniture) tags += f.class_name == "PriceTag";
-  EXPECT_EQ(cans, 8);
+  for (const auto& f : scene->furniture) {
+    tags += f.class_name == "PriceTag";
+    separators += f.class_name == "Separator";
+  }
+  EXPECT_EQ(cans, 5 + 3 + 1 + 4 + 2 + 5 + 3 + 2);  // rows: [5, 3, 1, 4, 2, 5, 3, 2]
   EXPECT_EQ(tags, 4 * 4);
+  EXPECT_EQ(separators, 8 + 6 + 9 + 4 + 7);  // one more than the facings of each product
   ASSERT_NE(scene->FindObject("can#7"), nullptr);
   EXPECT_NEAR(scene->FindObject("can#7")->X_WO.translation().z(), 0.9 + 0.06, 1e-9);
+  // A row is pushed to the back panel (y = 0.49): can#7's two cans, the front one first.
+  ASSERT_NE(scene->FindObject("can#7/1"), nullptr);
+  EXPECT_EQ(scene->FindObject("can#7/2"), nullptr);
+  EXPECT_NEAR(scene->FindObject("can#7/1")->X_WO.translation().y(), 0.49 - 0.033, 1e-9);
+  EXPECT_NEAR(scene->FindObject("can#7")->X_WO.translation().y(), 0.49 - 0.099, 1e-9);
+}
+
+TEST(SceneYaml, RowsNeedAShelfFloorAndOneCountPerFacing) {
+  const std::string shelf =
+      "name: s\nsupports:\n  - {id: shelf, kind: shelf, center: [0, 0.3], size: [1, 0.4], "
+      "floors: [0.5]}\n  - {id: t, kind: table, center: [2, 0], size: [1, 1]}\nobjects:\n";
+  auto bad_count = ParseSceneYaml(
+      shelf + "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
+              "at: [0, 0], on: shelf/0, facings: {count: 2, step: [0.1, 0], rows: [1]}}\n",
+      "s.yaml");
+  ASSERT_FALSE(bad_count.ok());
+  EXPECT_EQ(bad_count.status().message(),
+            "s.yaml: objects[0] (c).facings: 'rows' must be a list of `count` (2) numbers");
+  auto on_table = ParseSceneYaml(
+      shelf + "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
+              "at: [2, 0], on: t, facings: {count: 1, step: [0.1, 0], rows: [2]}}\n",
+      "s.yaml");
+  ASSERT_FALSE(on_table.ok());
+  EXPECT_EQ(on_table.status().message(),
+            "s.yaml: objects[0] (c).facings: 'rows' needs the object on a shelf floor (on: "
+            "shelf/k)");
 }
 
 TEST(SceneYaml, BadDescriptionsNameTheKey) {
