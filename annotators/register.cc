@@ -8,15 +8,19 @@
 #include "annotators/annotation/shape_annotator.h"
 #include "annotators/experts/box_grasp_points.h"
 #include "annotators/experts/cap_detector.h"
+#include "annotators/experts/classifier.h"
 #include "annotators/experts/container_opening.h"
 #include "annotators/experts/cup_handle.h"
 #include "annotators/experts/facing_count.h"
 #include "annotators/experts/handle_detector.h"
+#include "annotators/experts/model_alignment.h"
+#include "annotators/experts/orb_keypoints.h"
 #include "annotators/experts/sac_model_fitter.h"
 #include "annotators/experts/shelf_floors.h"
 #include "annotators/experts/shelf_label_strips.h"
 #include "annotators/experts/shelf_separators.h"
 #include "annotators/experts/transparent_objects.h"
+#include "annotators/experts/vfh_descriptor.h"
 #include "annotators/filters/blur_score.h"
 #include "annotators/filters/camera_motion.h"
 #include "annotators/preprocessing/depth_to_cloud.h"
@@ -55,6 +59,10 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<FacingCountAnnotator>();
   registry.Register<CapDetectorAnnotator>();
   registry.Register<CupHandleAnnotator>();
+  registry.Register<VfhDescriptorAnnotator>();
+  registry.Register<OrbKeypointsAnnotator>();
+  registry.Register<ClassifierAnnotator>();
+  registry.Register<ModelAlignmentAnnotator>();
 }
 
 const Registry& BuiltinRegistry() {

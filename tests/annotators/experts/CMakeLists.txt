@@ -3,3 +3,12 @@
 sherlock_test(experts_test SOURCES expert_scene.cc model_fitter_test.cc handle_detector_test.cc
               transparent_objects_test.cc shelf_test.cc parts_test.cc
               LIBS sherlock::annotators)
+# Descriptors, classifiers (trained on the fly on training seeds, scored on held-out ones) and
+# model alignment by ICP.
+sherlock_test(descriptors_test SOURCES expert_scene.cc descriptors_test.cc LIBS sherlock::annotators)
+sherlock_test(classifier_test SOURCES expert_scene.cc classifier_test.cc
+              LIBS sherlock::annotators sherlock::belief)
+sherlock_test(model_alignment_test SOURCES expert_scene.cc model_alignment_test.cc
+              LIBS sherlock::annotators)
+sherlock_test(descriptor_planning_test SOURCES descriptor_planning_test.cc
+              LIBS sherlock::kb sherlock::annotators)
