@@ -2,16 +2,18 @@
 // process sends a steady query load; every sample period it prints the daemon's RSS, its loop
 // rate (from Status) and the query latency of that period, as a table, then the RSS growth.
 //
-//   soak_bench [--minutes N] [--sample-s S] [--qps Q] [--rate-hz R]
-//     default: 3 minutes sampled each minute (CI); an hour: --minutes 60
+//   soak_bench [--minutes N] [--sample-s S] [--qps Q] [--rate-hz R] [--arena-max N]
+//     default: 3 minutes sampled every 15 s (CI); an hour: --minutes 60 --sample-s 60
 //
-// RSS is expected to grow while the belief state, the KB caches and DDS's per-writer buffers
-// warm up (first minutes), then to stay flat: queries and answers are keyless topics and the
-// world topic is keyed by a reused slot, so Cyclone 0.10.2's per-key leak (DDS-NOTES.md, about
-// 350-900 B per distinct key ever written) is bounded by the number of slots, not the run time.
-// The bench prints the growth over the second half of the run, per hour, and (for runs of 20
-// minutes or more: shorter ones are warm-up) exits 1 if that extrapolates to more than
-// --max-growth-mb-per-hour (default 16).
+// RSS is expected to grow while the belief state, the KB caches, DDS's per-writer buffers and
+// glibc's per-thread malloc arenas warm up, then to stay flat: queries and answers are keyless
+// topics and the world topic is keyed by a reused slot, so Cyclone 0.10.2's per-key leak
+// (DDS-NOTES.md, about 350-900 B per distinct key ever written) is bounded by the number of
+// slots, not the run time. The table splits RSS into anonymous memory (heap, arenas, stacks:
+// what a leak grows) and file pages (code and data of the libraries, faulted in on first use).
+// The bench exits 1 only on unbounded growth: anonymous memory's high-water mark still rising
+// in the second half by more than a noise floor plus --max-growth-mb-per-hour (see the end).
+//   --arena-max N   runs the daemon with MALLOC_ARENA_MAX=N (allocator caching vs a leak)
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -35,14 +37,35 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-double RssMb(pid_t pid) {
+// The daemon's memory from /proc/<pid>/smaps_rollup: resident total, its anonymous part (heap,
+// malloc arenas, thread stacks: what a leak grows) and the rest (pages of the executable and its
+// shared libraries, faulted in the first time code or data is touched: bounded by their size).
+struct Memory {
+  double rss_mb = -1, anon_mb = -1;
+  double file_mb() const { return rss_mb - anon_mb; }
+};
+
+Memory MemoryOf(pid_t pid) {
+  std::ifstream rollup("/proc/" + std::to_string(pid) + "/smaps_rollup");
+  Memory m;
+  std::string key;
+  while (rollup >> key) {
+    double kb = 0;
+    if (key == "Rss:" && rollup >> kb) m.rss_mb = kb / 1024.0;
+    if (key == "Anonymous:" && rollup >> kb) m.anon_mb = kb / 1024.0;
+    rollup.ignore(4096, '\n');
+  }
+  return m;
+}
+
+int ThreadsOf(pid_t pid) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string key;
   while (status >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
+    if (key == "Threads:") {
+      int n = 0;
+      status >> n;
+      return n;
     }
     status.ignore(4096, '\n');
   }
@@ -66,10 +89,13 @@ double Arg(int argc, char** argv, const std::string& name, double fallback) {
 
 int main(int argc, char** argv) {
   const double minutes = Arg(argc, argv, "--minutes", 3);
-  const double sample_s = Arg(argc, argv, "--sample-s", 60);
+  const double sample_s = Arg(argc, argv, "--sample-s", 15);
   const double qps = Arg(argc, argv, "--qps", 5);
   const double rate_hz = Arg(argc, argv, "--rate-hz", 5);
   const double max_growth = Arg(argc, argv, "--max-growth-mb-per-hour", 16);
+  // glibc's malloc gives each thread that allocates its own arena (up to 8 per core) and keeps
+  // freed memory in them: --arena-max 1 runs the daemon with one, to tell that apart from a leak.
+  const int arena_max = static_cast<int>(Arg(argc, argv, "--arena-max", 0));
   const int domain = 100 + getpid() % 100;
 
   char config[] = "/tmp/sherlock-soak-XXXXXX";
@@ -80,6 +106,7 @@ int main(int argc, char** argv) {
   const pid_t daemon = fork();
   if (daemon == 0) {
     const std::string d = std::to_string(domain);
+    if (arena_max > 0) setenv("MALLOC_ARENA_MAX", std::to_string(arena_max).c_str(), 1);
     execl(daemon_path.c_str(), daemon_path.c_str(), "--config", config, "--domain", d.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
@@ -100,6 +127,7 @@ int main(int argc, char** argv) {
   std::vector<double> latencies_ms;
   std::atomic<int> failures{0};
   std::atomic<bool> stop{false};
+  std::atomic<int> objects{0};  // in the latest answer to (detect (an object))
   std::thread load([&] {
     const auto period = std::chrono::duration<double>(1.0 / qps);
     auto next = Clock::now();
@@ -111,6 +139,7 @@ int main(int argc, char** argv) {
       const auto r = c.Query(text, 10s);
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
       if (r.status_code != 0) ++failures;
+      if (i % 2 == 1 && r.status_code == 0) objects = static_cast<int>(r.objects.size());
       {
         std::lock_guard lock(mu);
         latencies_ms.push_back(ms);
@@ -124,12 +153,12 @@ int main(int argc, char** argv) {
       "soak: sherlockd continuous pipeline at %.1f Hz, %.1f queries/s, %.0f min, "
       "sampled every %.0f s\n",
       rate_hz, qps, minutes, sample_s);
-  std::printf("%8s %10s %10s %9s %9s %9s %9s\n", "t [min]", "RSS [MB]", "loop [Hz]", "queries",
-              "failed", "p50 [ms]", "p99 [ms]");
-  std::vector<double> rss;
-  std::vector<double> times;
+  std::printf("%8s %9s %9s %9s %8s %8s %9s %8s %7s %9s %9s\n", "t [min]", "RSS [MB]", "anon [MB]",
+              "file [MB]", "threads", "objects", "loop [Hz]", "queries", "failed", "p50 [ms]",
+              "p99 [ms]");
+  std::vector<double> rss, anon, times;
   const auto begin = Clock::now();
-  const int samples = std::max(1, static_cast<int>(minutes * 60 / sample_s + 0.5));
+  const int samples = std::max(2, static_cast<int>(minutes * 60 / sample_s + 0.5));
   int last_failures = 0;
   for (int s = 1; s <= samples; ++s) {
     std::this_thread::sleep_until(begin + std::chrono::duration_cast<Clock::duration>(
@@ -141,11 +170,14 @@ int main(int argc, char** argv) {
     }
     const auto health = c.ReadHealth(5s);
     const double loop = health.ok() ? health.value().loop_rate_hz : -1;
-    rss.push_back(RssMb(daemon));
+    const Memory m = MemoryOf(daemon);
+    rss.push_back(m.rss_mb);
+    anon.push_back(m.anon_mb);
     times.push_back(s * sample_s / 60.0);
     const int failed = failures - last_failures;
     last_failures = failures;
-    std::printf("%8.1f %10.1f %10.2f %9zu %9d %9.1f %9.1f\n", times.back(), rss.back(), loop,
+    std::printf("%8.2f %9.1f %9.1f %9.1f %8d %8d %9.2f %8zu %7d %9.1f %9.1f\n", times.back(),
+                m.rss_mb, m.anon_mb, m.file_mb(), ThreadsOf(daemon), objects.load(), loop,
                 period.size(), failed, Percentile(period, 0.5), Percentile(period, 0.99));
     std::fflush(stdout);
   }
@@ -155,20 +187,27 @@ int main(int argc, char** argv) {
   waitpid(daemon, nullptr, 0);
   unlink(config);
 
-  // Growth over the second half of the run (after warm-up), extrapolated to an hour.
-  const size_t half = rss.size() / 2;
-  const double span_min = times.back() - times[half];
-  const double growth = rss.back() - rss[half];
-  const double per_hour = span_min > 0 ? growth / span_min * 60 : 0;
+  // A leak raises anonymous memory's high-water mark for as long as the daemon runs; warm-up
+  // (belief state filling, glibc's per-thread malloc arenas reaching their working set, KB and
+  // DDS caches) raises it early and then stops, and malloc trimming makes single samples swing
+  // by several MB (measured: +-7 MB around a flat line). So the rise of the high-water mark over
+  // the second half is what is judged: unbounded when it exceeds a 4 MB noise floor plus
+  // --max-growth-mb-per-hour for that span. A 3-minute CI run thus catches fast leaks only
+  // (over ~160 MB/hour); an hour's run holds the daemon to the bound.
+  const size_t half = anon.size() / 2;
+  const double peak_first = *std::max_element(anon.begin(), anon.begin() + half + 1);
+  const double peak_all = *std::max_element(anon.begin(), anon.end());
+  const double span_h = (times.back() - times[half]) / 60.0;
+  const double rise = peak_all - peak_first;
+  const double allowed = 4.0 + max_growth * span_h;
   std::printf(
-      "RSS: %.1f MB first sample, %.1f MB last; second half +%.2f MB over %.1f min = "
-      "%.1f MB/hour (bound %.0f)\n",
-      rss.front(), rss.back(), growth, span_min, per_hour, max_growth);
-  // A few minutes are warm-up (belief state, allocator arenas): the 3-minute CI run shows
-  // +15 MB with a sample going down again. The bound is checked on runs of 20 minutes or more.
-  if (minutes < 20) {
-    std::printf("RSS bound not checked: a run under 20 min is inside the warm-up\n");
-    return 0;
-  }
-  return per_hour > max_growth ? 1 : 0;
+      "RSS %.1f -> %.1f MB (anonymous %.1f -> %.1f MB, file %.1f -> %.1f MB); anonymous "
+      "high-water mark %.1f MB in the first half, %.1f MB at the end: +%.1f MB over %.1f min "
+      "(allowed %.1f: 4 MB noise + %.0f MB/hour)\n",
+      rss.front(), rss.back(), anon.front(), anon.back(), rss.front() - anon.front(),
+      rss.back() - anon.back(), peak_first, peak_all, rise, span_h * 60, allowed, max_growth);
+  const bool unbounded = rise > allowed;
+  std::printf("%s\n", unbounded ? "RSS: UNBOUNDED growth (a leak)" : "RSS: bounded");
+  if (failures > 0) std::printf("%d queries failed\n", failures.load());
+  return unbounded ? 1 : 0;
 }
