@@ -48,28 +48,37 @@ F4 Sqrt(F4 v) { return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std
 
 const float kNan = std::numeric_limits<float>::quiet_NaN();
 
+// Storage of the planes, kept per thread and reused from frame to frame: allocating the ~15 MB
+// of a VGA frame's planes anew each time cost thousands of page faults per frame, more time
+// than the filters themselves when two workers fault at once.
+constexpr int kPlaneCount = 11;
+float* ScratchStorage(int slot, size_t size) {
+  thread_local std::vector<float> storage[kPlaneCount];
+  if (storage[slot].size() < size) storage[slot].resize(size);
+  return storage[slot].data();
+}
+
 // One float per pixel with a margin around the image (and a row length rounded up to whole
 // vectors), so a filter reads neighbours up to `pad` pixels away without bounds checks. Depth
 // planes are filled with NaN: a NaN depth fails every continuity test, which is how the window
 // is clipped at the border. Other planes are only read where a depth passed (zero elsewhere).
 class Plane {
  public:
-  Plane(int w, int h, int pad, int min_width, float fill = 0.f)
+  Plane(int slot, int w, int h, int pad, int min_width, float fill = 0.f)
       : pad_(pad),
         stride_((std::max(w, min_width) + kLanes - 1) / kLanes * kLanes + 2 * pad),
-        size_(static_cast<size_t>(stride_) * (h + 2 * pad)),
-        data_(new float[size_]) {
-    // Filled a vector at a time (std::vector's fill is a scalar loop at -O2); the size is a
-    // multiple of kLanes.
-    for (size_t i = 0; i < size_; i += kLanes) Store(data_.get() + i, Splat(fill));
+        data_(ScratchStorage(slot, static_cast<size_t>(stride_) * (h + 2 * pad))) {
+    // Filled a vector at a time (std::fill is a scalar loop at -O2); the size is a multiple of
+    // kLanes.
+    const size_t size = static_cast<size_t>(stride_) * (h + 2 * pad);
+    for (size_t i = 0; i < size; i += kLanes) Store(data_ + i, Splat(fill));
   }
-  float* Row(int y) { return data_.get() + static_cast<size_t>(y + pad_) * stride_ + pad_; }
+  float* Row(int y) { return data_ + static_cast<size_t>(y + pad_) * stride_ + pad_; }
   int stride() const { return stride_; }
 
  private:
   int pad_, stride_;
-  size_t size_;
-  std::unique_ptr<float[]> data_;
+  float* data_;
 };
 
 // The normals of one row from central differences `r` pixels away (one-sided next to a missing
@@ -190,7 +199,8 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   const int radius = std::max(0, smoothing_radius_);
   const float ratio = static_cast<float>(max_depth_jump_ratio_);
   const int min_width = 2 * r + kLanes;  // room for one vector of the first pass
-  Plane px(w, h, radius, min_width), py(w, h, radius, min_width), pz(w, h, radius, min_width);
+  Plane px(0, w, h, radius, min_width), py(1, w, h, radius, min_width),
+      pz(2, w, h, radius, min_width);
   for (int y = 0; y < h; ++y) {
     const Eigen::Vector3f* p = cloud->points_C.data() + static_cast<size_t>(y) * w;
     float *X = px.Row(y), *Y = py.Row(y), *Z = pz.Row(y);
@@ -198,9 +208,9 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   // Without smoothing these planes are the result: NaN where no normal is made.
   const float unset = radius > 0 ? 0.f : kNan;
-  Plane nx(w, h, radius, min_width, unset), ny(w, h, radius, min_width, unset),
-      nz(w, h, radius, min_width, unset);
-  Plane z_of(w, h, radius, min_width, kNan);
+  Plane nx(3, w, h, radius, min_width, unset), ny(4, w, h, radius, min_width, unset),
+      nz(5, w, h, radius, min_width, unset);
+  Plane z_of(6, w, h, radius, min_width, kNan);
   for (int y = r; y < h - r; ++y) {
     if ((y & 31) == 0 && context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
     FirstPassRow(px.Row(y), py.Row(y), pz.Row(y), w, r, px.stride(), ratio, nx.Row(y), ny.Row(y),
@@ -213,8 +223,9 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   if (radius > 0) {
     // Along rows into t*, then along columns back into n*. The column pass skips neighbours by
     // the depth of the row pass's valid normals.
-    Plane tx(w, h, radius, min_width), ty(w, h, radius, min_width), tz(w, h, radius, min_width);
-    Plane tz_of(w, h, radius, min_width, kNan);
+    Plane tx(7, w, h, radius, min_width), ty(8, w, h, radius, min_width),
+        tz(9, w, h, radius, min_width);
+    Plane tz_of(10, w, h, radius, min_width, kNan);
     for (int y = 0; y < h; ++y) {
       BoxRow(nx.Row(y), ny.Row(y), nz.Row(y), z_of.Row(y), w, radius, 1, ratio, tx.Row(y),
              ty.Row(y), tz.Row(y), pz.Row(y), tz_of.Row(y));
