@@ -3,8 +3,7 @@
 // slide: not tested here), render
 // seeds never used while building it, started from the true pose moved 3.5 cm and turned 17
 // degrees about a random axis: the recovered pose must be within 1 cm and 5 degrees of the
-// truth. A box looks the same turned half about any of its axes, so its rotation error is the
-// smallest over those turns; a cylinder's is its axis's tilt alone.
+// truth. The rotation error is taken up to the object's symmetries (RotationError_deg).
 
 #include <gtest/gtest.h>
 
@@ -24,19 +23,26 @@ constexpr double kOffset_deg = 17.0;
 
 double Degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-// Rotation error of X_CO against the truth, up to the object's symmetries.
+// Rotation error of X_CO against the truth, up to the object's symmetries: a box's half turns
+// about its axes (and quarter turns about z when its footprint is square), a cylinder's turns
+// about its axis (its axis's tilt alone).
 double RotationError_deg(const Eigen::Isometry3d& X_CO, const Eigen::Isometry3d& truth,
-                         bool cylinder) {
+                         bool cylinder, const Eigen::Vector3d& extent_m) {
   if (cylinder) {
     const double c = X_CO.linear().col(2).dot(truth.linear().col(2));
     return Degrees(std::acos(std::clamp(c, -1.0, 1.0)));
   }
+  const bool square = std::abs(extent_m.x() - extent_m.y()) < 0.001;
   double best = 180.0;
-  for (int axis = -1; axis < 3; ++axis) {
-    Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
-    if (axis >= 0) turn = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::Unit(axis));
-    const Eigen::AngleAxisd d(truth.linear().transpose() * X_CO.linear() * turn);
-    best = std::min(best, Degrees(std::abs(d.angle())));
+  for (int quarter = 0; quarter < 4; quarter += square ? 1 : 2) {
+    for (int flip = 0; flip < 2; ++flip) {
+      const Eigen::Matrix3d turn =
+          (Eigen::AngleAxisd(quarter * std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(flip * std::numbers::pi, Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
+      const Eigen::AngleAxisd d(truth.linear().transpose() * X_CO.linear() * turn);
+      best = std::min(best, Degrees(std::abs(d.angle())));
+    }
   }
   return best;
 }
@@ -92,9 +98,11 @@ TEST(ModelAlignment, RecoversThePoseFrom35MillimetresAnd17DegreesOff) {
         ASSERT_NE(aligned, nullptr) << what << ": no alignment";
         const bool cylinder = truth->shape == "round";
         const double start_m = (start->X_CO.translation() - X_CO_true.translation()).norm();
-        const double start_deg = RotationError_deg(start->X_CO, X_CO_true, cylinder);
+        const double start_deg =
+            RotationError_deg(start->X_CO, X_CO_true, cylinder, truth->extent_m);
         const double error_m = (aligned->X_CO.translation() - X_CO_true.translation()).norm();
-        const double error_deg = RotationError_deg(aligned->X_CO, X_CO_true, cylinder);
+        const double error_deg =
+            RotationError_deg(aligned->X_CO, X_CO_true, cylinder, truth->extent_m);
         std::printf("%s: start %.1f mm %.1f deg -> %.1f mm %.2f deg (inliers %.2f)\n", what.c_str(),
                     start_m * 1000, start_deg, error_m * 1000, error_deg, aligned->confidence);
         EXPECT_GE(start_m, 0.03) << what;
@@ -141,7 +149,7 @@ TEST(ModelAlignment, StartsFromTheGeometryBoxAndFindsItsTurn) {
                                   << truth->extent_m.transpose();
       const Eigen::Isometry3d X_CO_true = X_CW * truth->X_WO;
       const double error_m = (aligned->X_CO.translation() - X_CO_true.translation()).norm();
-      const double error_deg = RotationError_deg(aligned->X_CO, X_CO_true, false);
+      const double error_deg = RotationError_deg(aligned->X_CO, X_CO_true, false, truth->extent_m);
       std::printf("breakfast seed %lu %s from Geometry: %.1f mm %.2f deg\n",
                   static_cast<unsigned long>(seed), truth->class_name.c_str(), error_m * 1000,
                   error_deg);
