@@ -94,7 +94,8 @@ int RunQueryCommand(const QueryCommandOptions& options, std::ostream& out, std::
     err << "sherlock query: " << r.status_message << "\n";
     return kExitQueryError;
   }
-  out << (options.json ? FormatJson(r) : FormatTable(r));
+  // Flushed now: on a pipe std::cout holds the answer until exit, behind DDS's shutdown.
+  out << (options.json ? FormatJson(r) : FormatTable(r)) << std::flush;
   if (!r.ok()) {
     return (r.status_code == kDeadlineExceeded || r.status_code == kUnavailable) ? kExitUnreachable
                                                                                  : kExitQueryError;
