@@ -6,11 +6,13 @@
 #include <future>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 
 #include "client/dds/dds_status.h"
 #include "client/dds/participant.h"
+#include "client/dds/thread_slice.h"
 #include "client/dds/topics.h"
 #include "client/dds/wire_text.h"
 #include "client/src/answer_conversion.h"
@@ -139,6 +141,9 @@ Expected<std::unique_ptr<Client>> Client::Connect(const ClientOptions& options) 
   auto fail = [](const Status& s) -> Expected<std::unique_ptr<Client>> {
     return Error{static_cast<int>(s.code()), s.message()};
   };
+  // DDS's receive threads (made with the first participant) and the reader thread below: an
+  // answer must not wait for a CPU-bound thread's slice to end (thread_slice.h).
+  const dds::ScopedShortSlices latency_sensitive(dds::kLatencySlice);
   auto participant = dds::CreateParticipant(domain, options.dds_config_xml);
   if (!participant.ok()) return fail(participant.status());
   impl->participant = std::move(participant).value();
@@ -157,17 +162,35 @@ Expected<std::unique_ptr<Client>> Client::Connect(const ClientOptions& options) 
   if (!ar.ok()) return fail(ar.status());
   impl->answer_reader = std::move(ar).value();
 
-  // Wait, on the writer's matched status (never a sleep), until a daemon's query reader is seen.
-  dds_set_status_mask(impl->query_writer.get(), DDS_PUBLICATION_MATCHED_STATUS);
+  // Wait, on matched statuses (never a sleep), until a daemon's query reader is seen and the
+  // answer writer it makes for this client on discovering our reader has matched that reader:
+  // then the first answer needs no discovery round after the query (what a one-shot CLI call
+  // costs). A daemon that makes its writer only on the first query is still served, after
+  // kAnswerPathWait; its own matched-reader check covers the race either way.
+  constexpr auto kAnswerPathWait = std::chrono::milliseconds(500);
+  const dds_entity_t writer = impl->query_writer.get(), reader = impl->answer_reader.get();
+  uint32_t reader_mask = 0;
+  dds_get_status_mask(reader, &reader_mask);
+  dds_set_status_mask(writer, DDS_PUBLICATION_MATCHED_STATUS);
+  dds_set_status_mask(reader, DDS_SUBSCRIPTION_MATCHED_STATUS);
   dds::Entity discovery_ws(dds_create_waitset(p));
-  dds_waitset_attach(discovery_ws.get(), impl->query_writer.get(), 0);
+  dds_waitset_attach(discovery_ws.get(), writer, 0);
+  dds_waitset_attach(discovery_ws.get(), reader, 1);
   const auto give_up = Clock::now() + options.discovery_timeout;
+  std::optional<Clock::time_point> daemon_seen;
   while (true) {
-    dds_publication_matched_status_t st;
-    dds_get_publication_matched_status(impl->query_writer.get(), &st);
-    if (st.current_count > 0) break;
-    const auto left = give_up - Clock::now();
+    dds_publication_matched_status_t pub;
+    dds_subscription_matched_status_t sub;
+    dds_get_publication_matched_status(writer, &pub);
+    dds_get_subscription_matched_status(reader, &sub);
+    if (pub.current_count > 0 && !daemon_seen) daemon_seen = Clock::now();
+    if (daemon_seen && (sub.current_count > 0 || Clock::now() > *daemon_seen + kAnswerPathWait)) {
+      break;
+    }
+    const auto until = daemon_seen ? std::min(give_up, *daemon_seen + kAnswerPathWait) : give_up;
+    const auto left = until - Clock::now();
     if (left <= Clock::duration::zero()) {
+      if (daemon_seen) break;  // the answer path's grace (or the timeout) ended: daemon found
       return Error{kUnavailable, "no sherlockd found on DDS domain " + std::to_string(domain) +
                                      " within " +
                                      std::to_string(options.discovery_timeout.count()) + " ms"};
@@ -175,6 +198,8 @@ Expected<std::unique_ptr<Client>> Client::Connect(const ClientOptions& options) 
     dds_waitset_wait(discovery_ws.get(), nullptr, 0,
                      std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
   }
+  dds_waitset_detach(discovery_ws.get(), reader);
+  dds_set_status_mask(reader, reader_mask);
 
   impl->waitset = dds::Entity(dds_create_waitset(p));
   impl->guard = dds::Entity(dds_create_guardcondition(p));

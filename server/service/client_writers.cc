@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "client/dds/entity.h"
+#include "server/service/query_wire.h"
 
 namespace sherlock {
 namespace {
@@ -28,7 +29,44 @@ bool MatchesParticipant(dds_entity_t writer, const dds_guid_t& participant) {
   return false;
 }
 
+// The client id of an answer reader's partition ("sherlock.client.<id>"), or "" for any other
+// reader. Ids a query could not have are skipped too: a partition name is a pattern, and a writer
+// for "*" would reach every client.
+std::string ClientIdOfAnswerReader(const dds_builtintopic_endpoint_t& sub) {
+  if (sub.topic_name == nullptr || std::strcmp(sub.topic_name, dds::kAnswerTopic) != 0) return "";
+  uint32_t n = 0;
+  char** names = nullptr;
+  if (!dds_qget_partition(sub.qos, &n, &names)) return "";
+  std::string id;
+  const std::string prefix = dds::ClientPartition("");
+  if (n == 1 && std::strncmp(names[0], prefix.c_str(), prefix.size()) == 0) {
+    id = names[0] + prefix.size();
+  }
+  for (uint32_t i = 0; i < n; ++i) dds_free(names[i]);
+  dds_free(names);
+  return IsValidClientId(id) ? id : "";
+}
+
 }  // namespace
+
+void ClientWriters::MakeForDiscoveredReaders(dds_entity_t subscriptions) {
+  constexpr int kBatch = 16;
+  while (true) {
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    const dds_return_t n = dds_take(subscriptions, samples, infos, kBatch, kBatch);
+    if (n <= 0) return;
+    std::vector<std::string> ids;
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;  // a reader that went away: DropIdle's business
+      std::string id =
+          ClientIdOfAnswerReader(*static_cast<const dds_builtintopic_endpoint_t*>(samples[i]));
+      if (!id.empty()) ids.push_back(std::move(id));
+    }
+    dds_return_loan(subscriptions, samples, n);
+    for (const auto& id : ids) (void)Get(id);  // a failure shows again at the client's query
+  }
+}
 
 Result<std::shared_ptr<ClientWriter>> ClientWriters::Get(const std::string& client_id) {
   std::lock_guard lock(mu_);

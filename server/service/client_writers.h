@@ -38,6 +38,12 @@ class ClientWriters {
   bool WaitForRequester(ClientWriter& writer, dds_instance_handle_t publication,
                         std::chrono::steady_clock::time_point deadline);
 
+  /// Makes the writer of every client whose answer reader DDS has discovered since the last call,
+  /// before its first query: takes what `subscriptions` (a DCPSSubscription built-in reader) has.
+  /// Why: a client's Connect waits until this writer matches its reader, so its first answer
+  /// needs no discovery round after the query (a one-shot CLI call's cost) and is not lost.
+  void MakeForDiscoveredReaders(dds_entity_t subscriptions);
+
   /// Drops writers that have had no reader for `idle`.
   void DropIdle(std::chrono::steady_clock::duration idle);
   size_t size() const;

@@ -7,7 +7,9 @@
 #include <thread>
 #include <vector>
 
+#include "client/dds/dds_status.h"
 #include "client/dds/participant.h"
+#include "client/dds/thread_slice.h"
 #include "client/dds/topics.h"
 #include "server/service/client_writers.h"
 #include "server/service/dds_answer_sink.h"
@@ -32,6 +34,7 @@ struct QueryService::Impl {
   dds::Entity participant, query_topic, answer_topic;
   dds::Endpoint query_reader;
   dds::Entity waitset, guard, read_condition;
+  dds::Entity subscriptions, subscriptions_condition;  // discovered readers, for ClientWriters
   std::unique_ptr<ClientWriters> writers;
 
   std::mutex mu;
@@ -125,6 +128,7 @@ void QueryService::Impl::Listen() {
       dds_return_loan(query_reader.get(), samples, n);
       samples[0] = nullptr;
     }
+    writers->MakeForDiscoveredReaders(subscriptions.get());
     if (Clock::now() - last_gc > std::chrono::seconds(5)) {
       writers->DropIdle(std::chrono::seconds(10));
       last_gc = Clock::now();
@@ -156,6 +160,9 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->handler = handler;
+  // DDS's receive threads (made with the participant), the listener and the workers: a query
+  // must not wait for a pipeline thread's slice to end (thread_slice.h).
+  const dds::ScopedShortSlices latency_sensitive(dds::kLatencySlice);
   SHERLOCK_ASSIGN_OR_RETURN(impl->participant,
                             dds::CreateParticipant(options.domain_id, options.dds_config_xml));
   const dds_entity_t p = impl->participant.get();
@@ -173,6 +180,14 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
       dds::Entity(dds_create_readcondition(impl->query_reader.get(), DDS_ANY_STATE));
   dds_waitset_attach(impl->waitset.get(), impl->guard.get(), 0);
   dds_waitset_attach(impl->waitset.get(), impl->read_condition.get(), 1);
+  impl->subscriptions =
+      dds::Entity(dds_create_reader(p, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
+  if (impl->subscriptions.get() < 0) {
+    return dds::FromDds(impl->subscriptions.get(), "create the DCPSSubscription reader");
+  }
+  impl->subscriptions_condition =
+      dds::Entity(dds_create_readcondition(impl->subscriptions.get(), DDS_ANY_STATE));
+  dds_waitset_attach(impl->waitset.get(), impl->subscriptions_condition.get(), 2);
   Impl* raw = impl.get();
   impl->listener = std::thread([raw] { raw->Listen(); });
   for (int i = 0; i < std::max(1, options.workers); ++i) {
