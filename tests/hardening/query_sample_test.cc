@@ -114,7 +114,9 @@ TEST(QuerySampleTest, AClientIdThatIsAPartitionPatternGetsNoAnswerInOtherClients
   ASSERT_EQ(dds_write(writer->get(), &pattern), 0);
   EXPECT_EQ(TakeAnswers(victim->get(), 1, 3s), 0);
   EXPECT_EQ(TakeAnswers(own->get(), 1, 100ms), 0);
-  EXPECT_EQ((*service)->stats().client_writers, 1u);  // only the prober's
+  // The prober's and the victim's (made when their answer readers were discovered), none for
+  // the patterns.
+  EXPECT_EQ((*service)->stats().client_writers, 2u);
 
   // The service goes on serving.
   const auto again = WireQuery("prober", 4);
