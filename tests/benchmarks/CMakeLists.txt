@@ -37,6 +37,15 @@ add_executable(belief_consumers_bench belief_consumers_bench.cc)
 sherlock_warnings(belief_consumers_bench)
 target_link_libraries(belief_consumers_bench PRIVATE sherlock::belief benchmark::benchmark)
 
+# The second colour and shape experts' cost per frame (25-object paper episode) next to Color and
+# Shape in the same run:
+#   second_experts_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+add_executable(second_experts_bench second_experts_bench.cc)
+sherlock_warnings(second_experts_bench)
+target_link_libraries(second_experts_bench PRIVATE sherlock::belief sherlock::annotators
+                                                   benchmark::benchmark)
+target_compile_definitions(second_experts_bench PRIVATE SHERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The knowledge base: loading 10,000 classes, subsumption, planning, parse + match of 1,000
 # objects, each against a same-run baseline; medians and ratios printed at the end:
 #   kb_bench --benchmark_repetitions=5
