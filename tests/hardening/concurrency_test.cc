@@ -77,7 +77,7 @@ TEST(LoopConcurrency, QueryThreadsReadTheLoopAndSwapItsPipelineWhileItRuns) {
       for (int i = 0; !stop; ++i) {
         if (const auto cas = loop.latest()) read += ReadCas(*cas);
         const LoopStats s = loop.stats();
-        EXPECT_LE(s.frames, s.iterations);
+        EXPECT_LE(s.frames, s.iterations + 1);  // a frame counts before its iteration ends
         if (t == 0 && i % 8 == 0) loop.SetPipeline(i % 16 == 0 ? scan : nullptr);
         std::this_thread::sleep_for(1ms);
       }
