@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include "annotators/experts/hypothesis_points.h"
 #include "annotators/experts/model_alignment_models.h"
@@ -27,8 +28,11 @@ struct ModelAlignmentAnnotator::Models {
 namespace {
 
 // Correspondence distances of the ICP stages: a coarse pull from 3-5 cm off, then refinement.
-constexpr double kStages_m[] = {0.06, 0.025, 0.01, 0.005};
-constexpr int kIterationsPerStage = 40;
+// Every start turn of a model gets the coarse stages only; the model's best one is refined.
+constexpr double kCoarseStages_m[] = {0.06, 0.025};
+constexpr double kFineStages_m[] = {0.01, 0.005};
+constexpr int kCoarseIterations = 15;
+constexpr int kFineIterations = 40;
 
 struct Alignment {
   Eigen::Isometry3d X_CO = Eigen::Isometry3d::Identity();
@@ -39,7 +43,7 @@ struct Alignment {
 // ICP of the scene points (moved into the model frame by the start pose) onto the model.
 Alignment Align(const ModelAlignmentAnnotator::Models::Entry& entry,
                 const pcl::PointCloud<pcl::PointXYZ>& points_C, const Eigen::Isometry3d& X_CO0,
-                double inlier_m) {
+                double inlier_m, std::span<const double> stages_m, int iterations) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>);
   const Eigen::Isometry3f X_OC0 = X_CO0.inverse().cast<float>();
   for (const auto& p : points_C.points) {
@@ -50,12 +54,12 @@ Alignment Align(const ModelAlignmentAnnotator::Models::Entry& entry,
   icp.setInputTarget(entry.cloud);
   icp.setSearchMethodTarget(entry.tree, true);
   icp.setInputSource(source);
-  icp.setMaximumIterations(kIterationsPerStage);
+  icp.setMaximumIterations(iterations);
   icp.setTransformationEpsilon(1e-10);
   icp.setEuclideanFitnessEpsilon(1e-12);
   Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
   pcl::PointCloud<pcl::PointXYZ> aligned;
-  for (double distance : kStages_m) {
+  for (double distance : stages_m) {
     icp.setMaxCorrespondenceDistance(distance);
     icp.align(aligned, T);
     if (!icp.hasConverged()) break;
@@ -123,7 +127,7 @@ const AnnotatorDescriptor& ModelAlignmentAnnotator::Descriptor() {
             "share by which a model's extents may differ from an unclassified Geometry box's"},
            {"quarter_turns", ParameterType::kBool, true,
             "also start turned by 90, 180 and 270 degrees about the up axis"}},
-      .cost_ms = 40.0,  // experts_bench: several ms CPU per hypothesis and model tried
+      .cost_ms = 1200.0,  // experts_bench: ~1.2 s CPU per unclassified hypothesis (every model)
   };
   return d;
 }
@@ -188,14 +192,21 @@ Status ModelAlignmentAnnotator::Process(Cas& cas, const RunContext& context) {
         }
       }
     }
+    // Per model: the best start turn after the coarse stages, refined; the model with the
+    // smallest refined residual wins (a larger model of the class also holds the seen faces
+    // after the coarse stages alone).
     Alignment best;
     for (const Models::Entry* e : candidates) {
+      Alignment coarse;
       for (int turn = 0; turn < (quarter_turns_ ? 4 : 1); ++turn) {
         const Eigen::Isometry3d X_CO0 =
             start->X_CO * Eigen::AngleAxisd(turn * std::numbers::pi / 2, Eigen::Vector3d::UnitZ());
-        Alignment a = Align(*e, points, X_CO0, inlier_m_);
-        if (a.residual_m < best.residual_m) best = a;
+        Alignment a = Align(*e, points, X_CO0, inlier_m_, kCoarseStages_m, kCoarseIterations);
+        if (a.residual_m < coarse.residual_m) coarse = a;
       }
+      if (!std::isfinite(coarse.residual_m)) continue;
+      Alignment fine = Align(*e, points, coarse.X_CO, inlier_m_, kFineStages_m, kFineIterations);
+      if (fine.residual_m < best.residual_m) best = fine;
     }
     if (!(best.residual_m <= max_residual_m_)) continue;
     Pose pose;

@@ -32,7 +32,7 @@ const AnnotatorDescriptor& OrbKeypointsAnnotator::Descriptor() {
                       "FAST corner threshold in grey levels"},
                      {"min_pixels", ParameterType::kInt, int64_t{100},
                       "smallest hypothesis described, in pixels"}},
-      .cost_ms = 5.0,  // experts_bench: ~1 ms CPU per hypothesis
+      .cost_ms = 2.0,  // experts_bench: ~0.4 ms CPU per hypothesis
   };
   return d;
 }

@@ -22,7 +22,7 @@ const AnnotatorDescriptor& VfhDescriptorAnnotator::Descriptor() {
                       "points per hypothesis described (an even subsample)"},
                      {"min_points", ParameterType::kInt, int64_t{50},
                       "fewest valid points a hypothesis needs"}},
-      .cost_ms = 2.0,  // experts_bench: ~0.3 ms CPU per hypothesis
+      .cost_ms = 2.0,  // experts_bench: ~0.4 ms CPU per hypothesis
   };
   return d;
 }
