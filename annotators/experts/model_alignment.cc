@@ -127,7 +127,7 @@ const AnnotatorDescriptor& ModelAlignmentAnnotator::Descriptor() {
             "share by which a model's extents may differ from an unclassified Geometry box's"},
            {"quarter_turns", ParameterType::kBool, true,
             "also start turned by 90, 180 and 270 degrees about the up axis"}},
-      .cost_ms = 1200.0,  // experts_bench: ~1.2 s CPU per unclassified hypothesis (every model)
+      .cost_ms = 1800.0,  // experts_bench: ~1.8 s CPU per unclassified hypothesis (every model)
   };
   return d;
 }
