@@ -39,8 +39,8 @@ const AnnotatorDescriptor& CapDetectorAnnotator::Descriptor() {
       .per_hypothesis = true,
       .input_views = {kRgbView, kCloudView},
       .input_annotations = {"ModelFit"},
-      .outputs = {{"Cluster", false, {}},
-                  {"Pose", false, {}},
+      // No Cluster: the cylinder fitter reads Clusters, and this expert runs after it.
+      .outputs = {{"Pose", false, {}},
                   {"Detection", false, {"cap", "lid"}},
                   {"Classification", false, {"Cap", "Lid"}}},
       .capabilities = {"depth", "color"},
@@ -160,10 +160,6 @@ Status CapDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   for (Part& part : parts) {
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
-    Cluster cluster;
-    cluster.source = "CapDetector";
-    cluster.centroid_C = part.center_C;
-    hyp.Add(std::move(cluster));
     Pose pose;
     pose.source = "CapDetector";
     pose.X_CO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), part.axis_C)

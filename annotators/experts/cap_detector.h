@@ -11,7 +11,7 @@ namespace sherlock {
 /// the median colour and radius of the lower half. The top slices whose median colour is more
 /// than `min_color_step` (RGB distance) from the body's, or, failing colour, whose median radius
 /// differs from the slice below them by more than `min_radius_step` of the body radius (bodies of
-/// `min_step_radius_m` and more), are the part. It becomes a hypothesis of its own: Cluster, Pose
+/// `min_step_radius_m` and more), are the part. It becomes a hypothesis of its own: Pose
 /// (its centre, z along the axis), Detection "cap" or "lid", Classification Cap (narrower than
 /// `lid_share` of the body) or Lid.
 ///

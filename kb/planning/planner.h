@@ -39,6 +39,7 @@ class Planner {
                                const BelievedObjects* beliefs = nullptr) const;
 
   const RobotDescription& robot() const { return robot_; }
+  const KnowledgeBase& kb() const { return kb_; }
 
  private:
   friend class PlanBuilder;

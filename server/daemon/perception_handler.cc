@@ -155,7 +155,7 @@ query::Description WithoutTaskAttributes(const query::Description& d) {
 // A count's region: a square of side `width` (metres) around the (x y z) of `pose`, seen from
 // above (the facing of a shelf, a part of a table). Absent when the target gives neither.
 struct CountRegion {
-  double x = 0, y = 0, half_width_m = 0;
+  double x = 0, y = 0, half_width_m = 0, z = 0;
 };
 
 Result<std::optional<CountRegion>> RegionOf(const query::Description& d) {
@@ -179,7 +179,8 @@ Result<std::optional<CountRegion>> RegionOf(const query::Description& d) {
   if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {
     return InvalidArgument("count: (width w) must be a positive length, e.g. (width 30 cm)");
   }
-  return std::optional<CountRegion>(CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2});
+  return std::optional<CountRegion>(
+      CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2, xyz[2]});
 }
 
 const char* VerbName(query::Verb v) {
@@ -226,8 +227,12 @@ void PerceptionHandler::Count(const query::Description& target, AnswerSink& sink
     sink.Finish(region.status());
     return;
   }
-  query::Query detect;
   const query::Description description = WithoutTaskAttributes(target);
+  if (*region && CountByVolume(description, (*region)->x, (*region)->y, (*region)->z,
+                               2 * (*region)->half_width_m, sink)) {
+    return;
+  }
+  query::Query detect;
   detect.body = query::DetectQuery{description};
   auto found = Find(detect, description);
   if (!found.ok()) {

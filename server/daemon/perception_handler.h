@@ -55,7 +55,9 @@ struct FoundObjects {
 ///   5 cm) answer with its id.
 /// - inspect: the object's attributes from the belief state.
 /// - count: the objects a detect of the target finds (within a region when the target has
-///   (pose x y z) and (width w)), then a final answer "N counted".
+///   (pose x y z) and (width w)), then a final answer "N counted". A product whose size the
+///   knowledge base gives, in a region (a facing: pose of its front on the floor, its width), is
+///   counted by volume on the latest frame instead, hidden products included.
 /// - track: after every frame, the pose of one object (given by (id #uid), else the best match of
 ///   the target when it is first seen) until (command stop), the client goes away or the daemon
 ///   stops. A task holds a query worker while it runs (TaskRegistry has the limits).
@@ -75,6 +77,11 @@ class PerceptionHandler final : public QueryHandler {
   void Detect(const query::Query& query, const query::Description& description, AnswerSink& sink);
   void Inspect(const query::InspectQuery& inspect, AnswerSink& sink);
   void Count(const query::Description& target, AnswerSink& sink);
+  /// A count of a product whose size the knowledge base knows, in a facing: by volume
+  /// (FacingCount, products hidden behind the first counted). False when the target names no
+  /// such product (the caller counts believed objects instead).
+  bool CountByVolume(const query::Description& description, double x, double y, double z,
+                     double width_m, AnswerSink& sink);
   void Track(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Scan(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Task(const IncomingQuery& incoming, const query::TaskQuery& task, AnswerSink& sink);

@@ -17,8 +17,10 @@ using ::testing::Contains;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const std::vector<std::string> kExperts = {"SacModelFitter", "ContainerOpening", "HandleDetector",
-                                           "BoxGraspPoints", "TransparentObjects"};
+const std::vector<std::string> kExperts = {
+    "SacModelFitter",     "ContainerOpening", "HandleDetector",  "BoxGraspPoints",
+    "TransparentObjects", "ShelfFloors",      "ShelfSeparators", "ShelfLabelStrips",
+    "FacingCount",        "CapDetector",      "CupHandle"};
 
 const KnowledgeBase& Kb() {
   static const KnowledgeBase* kb = [] {
@@ -106,16 +108,21 @@ TEST(ExpertPlanning, OpeningOfAContainer) {
 }
 
 TEST(ExpertPlanning, GraspPointsByClass) {
+  // A cup's handle is a protrusion off its cylinder: the fitter, then the cup-handle expert.
   auto cup = PlanFor("(inspect #cup-1 :grasp-points)", {Object("cup-1", "Mug")});
   ASSERT_TRUE(cup.ok()) << cup.status();
-  EXPECT_EQ(ExpertsIn(*cup), Names{"HandleDetector"});
+  EXPECT_EQ(ExpertsIn(*cup), (Names{"SacModelFitter", "CupHandle"}));
   auto box = PlanFor("(inspect #box-1 :grasp-points)", {Object("box-1", "CerealBox")});
   ASSERT_TRUE(box.ok()) << box.status();
   EXPECT_EQ(ExpertsIn(*box), Names{"BoxGraspPoints"});
-  // Pose and grasp points of a cup together: still only the handle detector.
+  // Pose and grasp points of a cup together: still only the cup's handle.
   auto both = PlanFor("(inspect #cup-1 :pose :grasp-points)", {Object("cup-1", "Cup")});
   ASSERT_TRUE(both.ok()) << both.status();
-  EXPECT_EQ(ExpertsIn(*both), Names{"HandleDetector"});
+  EXPECT_EQ(ExpertsIn(*both), (Names{"SacModelFitter", "CupHandle"}));
+  // A drawer is opened by the handle on its front.
+  auto drawer = PlanFor("(inspect #d-1 :grasp-points)", {Object("d-1", "Drawer")});
+  ASSERT_TRUE(drawer.ok()) << drawer.status();
+  EXPECT_EQ(ExpertsIn(*drawer), Names{"HandleDetector"});
 }
 
 TEST(ExpertPlanning, HandlesByType) {
@@ -123,6 +130,44 @@ TEST(ExpertPlanning, HandlesByType) {
   ASSERT_TRUE(plan.ok()) << plan.status();
   EXPECT_EQ(ExpertsIn(*plan), Names{"HandleDetector"});
   EXPECT_THAT(plan->Format(), HasSubstr("HandleDetector recognises Handle"));
+}
+
+TEST(ExpertPlanning, CapsAndLidsOfContainers) {
+  auto cap = PlanFor("(inspect #b-1 :cap)", {Object("b-1", "ReagentBottle")});
+  ASSERT_TRUE(cap.ok()) << cap.status();
+  EXPECT_EQ(ExpertsIn(*cap), (Names{"SacModelFitter", "CapDetector"}));
+  auto lid = PlanFor("(detect (an object (type 'Lid')))");
+  ASSERT_TRUE(lid.ok()) << lid.status();
+  EXPECT_THAT(ExpertsIn(*lid), Contains("CapDetector"));
+  EXPECT_THAT(ExpertsIn(*lid), Not(Contains("HandleDetector")));
+}
+
+// A shelf scan's pipeline: each shelf part gets its own expert; all of them for shop items,
+// which is config/pipelines/scan-shelf.yaml.
+TEST(ExpertPlanning, ShelfScansPlanOnlyTheShelfExperts) {
+  const std::vector<std::pair<std::string, Names>> cases = {
+      {"ShelfFloor", {"ShelfFloors"}},
+      {"Separator", {"ShelfSeparators"}},
+      {"Barcode", {"ShelfLabelStrips"}},
+      {"ShopItem", {"ShelfFloors", "ShelfSeparators", "ShelfLabelStrips"}}};
+  for (const auto& [type, experts] : cases) {
+    auto plan = PlanFor("(scan (an object (type '" + type + "')) (command start))");
+    ASSERT_TRUE(plan.ok()) << type << ": " << plan.status();
+    Names found = ExpertsIn(*plan);
+    std::sort(found.begin(), found.end());
+    Names want = experts;
+    std::sort(want.begin(), want.end());
+    EXPECT_EQ(found, want) << type;
+  }
+  auto plan = PlanFor("(scan (an object (type 'ShopItem')) (command start))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  auto file = LoadPipelineSpec(SHERLOCK_SOURCE_DIR "/config/pipelines/scan-shelf.yaml");
+  ASSERT_TRUE(file.ok()) << file.status();
+  Names planned = plan->AnnotatorNames(), written;
+  for (const StepSpec& step : file->steps) written.push_back(step.annotator);
+  std::sort(planned.begin(), planned.end());
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(planned, written);
 }
 
 TEST(ExpertPlanning, GlassesByType) {
@@ -165,7 +210,12 @@ TEST(ExpertPlanning, SherlockPlanShowsOnlyTheExpertsNeeded) {
   const std::vector<Case> cases = {
       {{"(detect (an object (color green)))"}, {}},
       {{"(detect (an object (capacity (>= 2 l))))"}, {"SacModelFitter"}},
-      {{"(inspect #cup-1 :grasp-points)", "--object", "cup-1=Cup"}, {"HandleDetector"}},
+      {{"(inspect #cup-1 :grasp-points)", "--object", "cup-1=Cup"},
+       {"SacModelFitter", "CupHandle"}},
+      {{"(inspect #b-1 :cap)", "--object", "b-1=Bottle"}, {"SacModelFitter", "CapDetector"}},
+      {{"(scan (an object (type 'ShelfFloor')) (command start))"}, {"ShelfFloors"}},
+      {{"(scan (an object (type 'ShopItem')) (command start))"},
+       {"ShelfFloors", "ShelfSeparators", "ShelfLabelStrips"}},
       {{"(inspect #box-1 :grasp-points)", "--object", "box-1=CerealBox"}, {"BoxGraspPoints"}},
       {{"(inspect #b-1 :opening)", "--object", "b-1=Bottle"},
        {"SacModelFitter", "ContainerOpening"}},
