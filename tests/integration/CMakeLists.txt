@@ -22,7 +22,7 @@ sherlock_test(frame_source_test SOURCES daemon_process.cc camera_frames.cc frame
 add_dependencies(frame_source_test sherlockd)
 # release_only: too slow to confirm objects in time under ASan (see scripts/test).
 sherlock_test(task_test SOURCES daemon_process.cc test_client.cc task_test.cc
-              LIBS sherlock::client sherlock::base LABELS release_only)
+              LIBS sherlock::client sherlock::base sherlock::engine LABELS release_only)
 add_dependencies(task_test sherlockd sherlock)
 sherlock_test(record_test SOURCES daemon_process.cc record_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)

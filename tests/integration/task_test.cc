@@ -16,6 +16,7 @@
 
 #include "daemon_process.h"
 #include "engine/base/status.h"
+#include "engine/scene/builtin_scenes.h"
 #include "sherlock/client.h"
 #include "test_client.h"
 
@@ -253,6 +254,85 @@ TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
     for (const auto& w : world.value()) in_world |= w.id == o.id;
     EXPECT_TRUE(in_world) << "#" << o.id;
   }
+}
+
+// The paper's supermarket scenario on the built-in shelf, rendered with a seed never used while
+// building the shelf experts: scan for shelf floors (the scanning pipeline, fused over the
+// frames), then count products in facings by volume against the scene's rows, hidden ones too.
+// DISABLED_ until it has run once: written at the end of a session whose build did not finish in
+// time (the experts it drives pass in tests/annotators/experts/shelf_test.cc).
+TEST(TaskTest, DISABLED_SupermarketScanForShelfFloorsThenCountProductsInFacings) {
+  const int domain = TestDomain();
+  ChildProcess daemon({BinaryPath("sherlockd"), "--config",
+                       WriteConfig("source: {type: scene, scene: supermarket-shelf, seed: 9201, "
+                                   "cached_frames: 2}\nrate_hz: 2\nqueries: {workers: 3}\n"),
+                       "--domain", std::to_string(domain)});
+  auto c = Connect(domain);
+  ASSERT_NE(c, nullptr) << daemon.Output();
+  auto scene = LoadBuiltinScene("supermarket-shelf");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  std::vector<double> floor_tops;
+  for (const auto& f : scene->furniture) {
+    if (f.class_name == "ShelfFloor") floor_tops.push_back(f.X_WF.translation().z() + 0.01);
+  }
+  Updates floors;
+  auto scan = c->Scan("(an object (type 'ShelfFloor'))",
+                      [&](const client::ObjectAnswer& o) { floors.Add(o); });
+  ASSERT_TRUE(floors.WaitFor(3)) << daemon.Output();
+  const client::QueryResult end = scan->Stop();
+  ASSERT_TRUE(end.ok()) << end.status_message;
+  EXPECT_NE(end.status_message.find("frames of the scanning pipeline"), std::string::npos)
+      << end.status_message;
+  {
+    std::lock_guard lock(floors.mu);
+    for (const auto& o : floors.seen) {
+      EXPECT_EQ(o.class_name, "ShelfFloor") << o.id;
+      ASSERT_TRUE(o.pose_world.has_value()) << o.id;
+      double nearest = 1e9;
+      for (double z : floor_tops) nearest = std::min(nearest, std::abs(z - o.pose_world->z));
+      EXPECT_LT(nearest, 0.02) << "#" << o.id << " at z " << o.pose_world->z;
+    }
+  }
+  // Facings in view: the front product of each, its row's length, its article number.
+  const std::map<std::string, std::string> article = {
+      {"Can", "AN1003"}, {"CerealBox", "AN1002"}, {"PastaBox", "AN1005"}, {"TeaBox", "AN1004"}};
+  int checked = 0;
+  for (const char* id :
+       {"can#5", "can#6", "can#7", "cereal#1", "cereal#2", "pasta#2", "pasta#3", "tea#0"}) {
+    const auto* front = scene->FindObject(id);
+    ASSERT_NE(front, nullptr) << id;
+    int rows = 0;
+    for (const auto& o : scene->objects) rows += o.id.substr(0, o.id.find('/')) == id;
+    const auto& p = front->X_WO.translation();
+    char query[200];
+    std::snprintf(query, sizeof query,
+                  "(an object (type '%s') (pose (%.3f 0.1 %.3f)) (width %.1f cm))",
+                  article.at(front->class_name).c_str(), p.x(), p.z() - front->extent_m.z() / 2,
+                  100 * front->extent_m.x() + 0.6);
+    const client::QueryResult counted = c->Count(query, 10s);
+    ASSERT_TRUE(counted.ok()) << query << ": " << counted.status_message;
+    EXPECT_EQ(static_cast<int>(counted.objects.size()), rows)
+        << id << ": " << counted.status_message;
+    EXPECT_EQ(counted.status_message.rfind(std::to_string(rows) + " counted in the facing by "
+                                                                  "volume (FacingCount: the first ",
+                                           0),
+              0u)
+        << id << ": " << counted.status_message;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 8);
+  // The CLI: the same count, printed.
+  const auto* can = scene->FindObject("can#6");
+  std::string out;
+  char query[200];
+  std::snprintf(query, sizeof query,
+                "(an object (type 'AN1003') (pose (%.3f 0.1 0.9)) (width 7 cm))",
+                can->X_WO.translation().x());
+  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "count", query, "--domain", std::to_string(domain)},
+                       out, 30000),
+            0)
+      << out;
+  EXPECT_NE(out.find("counted in the facing by volume"), std::string::npos) << out;
 }
 
 }  // namespace
