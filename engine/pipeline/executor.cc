@@ -114,9 +114,8 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
         const std::stop_token token = state->stops[i]->get_token();
         const Clock::time_point frame_deadline = options.frame_deadline;
         const auto step_timeout = options.step_timeout;
-        const int disable_after = options.disable_after_overruns;
-        pool_.Submit([this, state, i, token, frame_deadline, step_timeout, disable_after, &steps,
-                      &cas, &report]() {
+        pool_.Submit([this, state, i, token, frame_deadline, step_timeout, &options, &steps, &cas,
+                      &report]() {
           // An annotator's budget starts when it starts, not when it was queued for a worker.
           const Clock::time_point start = Clock::now();
           Clock::time_point deadline = frame_deadline;
@@ -138,7 +137,9 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
                 (status.ok() ? std::string() : " (" + status.message() + ")"));
           }
           done.status = std::move(status);
-          if (disable_after > 0) CountOverrun(steps[i], state->told_to_stop[i], disable_after);
+          if (options.disable_after_overruns > 0) {
+            CountOverrun(steps[i], state->told_to_stop[i], options);
+          }
           state->running_deadline[i].reset();
           --state->in_flight;
           ++state->finished;
@@ -177,28 +178,55 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
   return report;
 }
 
-void Executor::CountOverrun(const PipelineStep& step, bool overran, int limit) {
+void Executor::CountOverrun(const PipelineStep& step, bool overran,
+                            const ExecutionOptions& options) {
   std::lock_guard lock(overrun_mu_);
-  int& in_a_row = overruns_in_a_row_[step.annotator.get()];
+  const Annotator* key = step.annotator.get();
+  int& in_a_row = overruns_in_a_row_[key];
   in_a_row = overran ? in_a_row + 1 : 0;
-  if (in_a_row >= limit && disabled_.count(step.annotator.get()) == 0) {
-    disabled_[step.annotator.get()] = step.descriptor->name;
-    std::fprintf(stderr,
-                 "warning: annotator '%s' overran its deadline on %d frames in a row; disabled "
-                 "(the pipeline goes on without it)\n",
-                 step.descriptor->name.c_str(), in_a_row);
+  const std::string& name = step.descriptor->name;
+  auto disabled = disabled_.find(key);
+  if (disabled != disabled_.end()) {  // this run was its retry
+    if (!overran) {
+      disabled_.erase(disabled);
+      std::fprintf(stderr, "annotator '%s' kept its deadline on retry; enabled again\n",
+                   name.c_str());
+      return;
+    }
+    DisabledStep& d = disabled->second;
+    d.backoff = std::min(2 * d.backoff, 32 * options.retry_disabled_after);
+    d.retry_at = Clock::now() + d.backoff;
+    std::fprintf(
+        stderr,
+        "warning: annotator '%s' overran its deadline again on retry; disabled for %lld ms\n",
+        name.c_str(), static_cast<long long>(d.backoff.count()));
+    return;
   }
+  if (in_a_row < options.disable_after_overruns) return;
+  const bool retry = options.retry_disabled_after.count() > 0;
+  disabled_[key] = {name,
+                    retry ? Clock::now() + options.retry_disabled_after : Clock::time_point::max(),
+                    options.retry_disabled_after};
+  std::fprintf(
+      stderr,
+      "warning: annotator '%s' overran its deadline on %d frames in a row; disabled "
+      "(the pipeline goes on without it)%s\n",
+      name.c_str(), in_a_row,
+      retry
+          ? ("; retried in " + std::to_string(options.retry_disabled_after.count()) + " ms").c_str()
+          : "");
 }
 
 bool Executor::IsDisabled(const PipelineStep& step) const {
   std::lock_guard lock(overrun_mu_);
-  return disabled_.count(step.annotator.get()) > 0;
+  auto disabled = disabled_.find(step.annotator.get());
+  return disabled != disabled_.end() && Clock::now() < disabled->second.retry_at;
 }
 
 std::vector<std::string> Executor::Disabled() const {
   std::lock_guard lock(overrun_mu_);
   std::vector<std::string> names;
-  for (const auto& [annotator, name] : disabled_) names.push_back(name);
+  for (const auto& [annotator, d] : disabled_) names.push_back(d.name);
   return names;
 }
 

@@ -43,6 +43,11 @@ struct ExecutionOptions {
   /// (this executor remembers it), with a warning on stderr. For pipelines that live as long as
   /// the executor (the continuous loop). Default: 0, never.
   int disable_after_overruns = 0;
+  /// A disabled annotator is tried again on a frame this long after it was disabled: within its
+  /// budget it is enabled again, past it disabled for twice as long (at most 32 times this). A
+  /// load spike (a build on the robot's computer, a sanitized binary) thus costs the belief state
+  /// a few seconds of that annotator, not the rest of the run. Default: 0, disabled for good.
+  std::chrono::milliseconds retry_disabled_after{0};
 };
 
 /// Runs pipelines on Cas objects with a shared worker pool.
@@ -56,17 +61,23 @@ class Executor {
 
   FrameReport Run(const Pipeline& pipeline, Cas& cas, const ExecutionOptions& options = {});
 
-  /// Names of the annotators disabled for overrunning (see disable_after_overruns).
+  /// Names of the annotators disabled for overrunning (see disable_after_overruns), including
+  /// those waiting for their retry.
   std::vector<std::string> Disabled() const;
 
  private:
+  struct DisabledStep {
+    std::string name;
+    std::chrono::steady_clock::time_point retry_at;  // max(): never
+    std::chrono::milliseconds backoff{0};
+  };
   // Overruns in a row, and the disabled, by annotator instance.
-  void CountOverrun(const PipelineStep& step, bool overran, int limit);
+  void CountOverrun(const PipelineStep& step, bool overran, const ExecutionOptions& options);
   bool IsDisabled(const PipelineStep& step) const;
 
   mutable std::mutex overrun_mu_;
   std::map<const Annotator*, int> overruns_in_a_row_;
-  std::map<const Annotator*, std::string> disabled_;
+  std::map<const Annotator*, DisabledStep> disabled_;
   ThreadPool pool_;
 };
 

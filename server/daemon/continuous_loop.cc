@@ -11,6 +11,9 @@ constexpr size_t kWindow = 32;
 // An annotator that overruns its budget on this many frames in a row is disabled: one slow
 // frame is tolerated, a persistently slow annotator must not cost the loop its rate.
 constexpr int kDisableAfterOverruns = 5;
+// Tried again after 10 s (then 20, 40, ... up to 320 s): a load spike must not blind the loop for
+// good (seen: OrganizedClusters disabled under a sanitized build, the believed objects gone).
+constexpr std::chrono::milliseconds kRetryDisabledAfter{10000};
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -107,6 +110,7 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
       std::chrono::milliseconds(static_cast<int>(std::max(1000.0, 4000.0 / rate_hz_)));
   options.stop = stop;
   options.disable_after_overruns = kDisableAfterOverruns;
+  options.retry_disabled_after = kRetryDisabledAfter;
   std::shared_ptr<const Pipeline> scan;
   {
     std::lock_guard lock(mu_);

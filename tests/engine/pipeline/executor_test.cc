@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "test_annotators.h"
 
 namespace sherlock {
@@ -136,6 +138,37 @@ TEST(ExecutorTest, AnAnnotatorOverrunningOnFramesInARowIsDisabledAndTheFramesGoO
     EXPECT_TRUE(patient.Run(p, cas, options).steps[1].ran);
   }
   EXPECT_TRUE(patient.Disabled().empty());
+}
+
+TEST(ExecutorTest, ADisabledAnnotatorIsRetriedLaterWithADoublingPause) {
+  const Pipeline p = Build({"Generator", "Sleeper", "MarkerX"});
+  Executor executor;
+  ExecutionOptions options;
+  options.step_timeout = std::chrono::milliseconds(10);
+  options.parallel = false;
+  options.disable_after_overruns = 2;
+  options.retry_disabled_after = std::chrono::milliseconds(300);
+  auto sleeper_ran = [&]() {
+    Cas cas(TinyFrame());
+    const FrameReport report = executor.Run(p, cas, options);
+    EXPECT_TRUE(report.steps[2].status.ok());  // the frame goes on either way
+    return report.steps[1].ran;
+  };
+  EXPECT_TRUE(sleeper_ran());
+  EXPECT_TRUE(sleeper_ran());  // second overrun in a row: disabled from now on
+  EXPECT_FALSE(sleeper_ran());
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  EXPECT_TRUE(sleeper_ran());  // the retry, which overruns again: disabled for 600 ms
+  EXPECT_EQ(executor.Disabled(), std::vector<std::string>{"Sleeper"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  EXPECT_FALSE(sleeper_ran());  // 350 ms < 600 ms
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  // Past the doubled pause it is tried again; now within its budget, it is enabled again.
+  testing::sleeper_returns_at_once = true;
+  EXPECT_TRUE(sleeper_ran());
+  EXPECT_TRUE(executor.Disabled().empty());
+  EXPECT_TRUE(sleeper_ran());
+  testing::sleeper_returns_at_once = false;
 }
 
 TEST(ExecutorTest, StepsNotStartedByTheFrameDeadlineAreSkipped) {

@@ -36,5 +36,7 @@ void ResetBarrier();
 
 /// Whether the last Sleeper saw its stop token.
 extern std::atomic<bool> sleeper_was_stopped;
+/// Makes Sleeper return at once (an annotator back within its budget).
+extern std::atomic<bool> sleeper_returns_at_once;
 
 }  // namespace sherlock::testing
