@@ -27,3 +27,14 @@ add_dependencies(task_test sherlockd sherlock)
 sherlock_test(record_test SOURCES daemon_process.cc record_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(record_test sherlockd sherlock sherlock-record sherlock-replay)
+# sherlock annotators and snapshot over DDS; --help on every command (issue 8).
+sherlock_test(cli_info_test SOURCES daemon_process.cc test_client.cc cli_info_test.cc
+              LIBS sherlock::client sherlock::annotators sherlock::engine
+                   nlohmann_json::nlohmann_json opencv_imgcodecs LABELS integration)
+target_include_directories(cli_info_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_dependencies(cli_info_test sherlockd sherlock sherlock-replay)
+sherlock_test(cli_help_test SOURCES daemon_process.cc cli_help_test.cc LABELS integration)
+# Every helper executable sherlock dispatches to (server/ makes them: sherlock-<name>).
+get_property(server_targets DIRECTORY ${PROJECT_SOURCE_DIR}/server PROPERTY BUILDSYSTEM_TARGETS)
+list(FILTER server_targets INCLUDE REGEX "^sherlock-")
+add_dependencies(cli_help_test sherlock ${server_targets})
