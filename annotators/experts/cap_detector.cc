@@ -39,10 +39,10 @@ const AnnotatorDescriptor& CapDetectorAnnotator::Descriptor() {
       .per_hypothesis = true,
       .input_views = {kRgbView, kCloudView},
       .input_annotations = {"ModelFit"},
-      // No Cluster: the cylinder fitter reads Clusters, and this expert runs after it.
-      .outputs = {{"Pose", false, {}},
-                  {"Detection", false, {"cap", "lid"}},
-                  {"Classification", false, {"Cap", "Lid"}}},
+      // No Cluster: the cylinder fitter reads Clusters, and this expert runs after it. No Pose
+      // either, though each part hypothesis it adds carries its own: declared, it made the planner
+      // take CapDetector for the pose of any object asked `:pose` (PlannerTest.InspectKeywords).
+      .outputs = {{"Detection", false, {"cap", "lid"}}, {"Classification", false, {"Cap", "Lid"}}},
       .capabilities = {"depth", "color"},
       .parameters = {{"slice_m", ParameterType::kDouble, 0.004, "height of a slice"},
                      {"search_share", ParameterType::kDouble, 0.35,

@@ -33,11 +33,15 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
     return InvalidArgument(who + ": depth_mm has " + std::to_string(w.depth_mm._length) +
                            " values; width*height = " + std::to_string(pixels));
   }
-  // Finite as well: an inf focal length or a NaN centre passes a sign test and turns every
-  // point of the cloud into NaN or inf downstream (frame_sample_fuzz).
-  if (!(w.fx > 0) || !(w.fy > 0) || !std::isfinite(w.fx) || !std::isfinite(w.fy) ||
-      !std::isfinite(w.cx) || !std::isfinite(w.cy)) {
-    return InvalidArgument(who + ": fx and fy must be finite and positive, cx and cy finite");
+  // Bounded as well: an inf focal length or a NaN centre passes a sign test and turns every
+  // point of the cloud into NaN or inf downstream, and so does a finite but extreme one (a focal
+  // length of 1e-300 px or a centre at 1e300 px overflows the float back-projection; found by
+  // frame_sample_fuzz). Real cameras have focal lengths and centres of a few to 1e5 pixels.
+  constexpr double kMinFocal = 1.0, kMaxPixels = 1e6;
+  const auto in_range = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  if (!in_range(w.fx, kMinFocal, kMaxPixels) || !in_range(w.fy, kMinFocal, kMaxPixels) ||
+      !in_range(w.cx, -kMaxPixels, kMaxPixels) || !in_range(w.cy, -kMaxPixels, kMaxPixels)) {
+    return InvalidArgument(who + ": fx and fy must be in [1, 1e6] px, cx and cy in [-1e6, 1e6] px");
   }
   auto f = std::make_shared<Frame>();
   f->rgb = RgbImage(static_cast<int>(w.width), static_cast<int>(w.height));

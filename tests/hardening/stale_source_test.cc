@@ -55,10 +55,17 @@ TEST(StaleSourceTest, AnswersFromTheBeliefStateSayTheyAreStaleOnceTheSensorStops
   auto scene = LoadBuiltinScene("breakfast");
   ASSERT_TRUE(scene.ok()) << scene.status();
   EpisodeSource episode(*scene);
-  auto rendered = episode.Next();
-  ASSERT_TRUE(rendered.ok()) << rendered.status();
-  client::CameraFrame frame = testing::ToCameraFrame(**rendered);
+  // Two rendered views, alternated: one frame sent again and again is an unchanged static scene,
+  // which the belief state skips, so its objects would never be confirmed.
+  std::vector<client::CameraFrame> frames;
+  for (int i = 0; i < 2; ++i) {
+    auto rendered = episode.Next();
+    ASSERT_TRUE(rendered.ok()) << rendered.status();
+    frames.push_back(testing::ToCameraFrame(**rendered));
+  }
+  int sent_count = 0;
   auto send = [&] {
+    client::CameraFrame& frame = frames[sent_count++ % 2];
     frame.stamp_ns = testing::WallClockNs();
     auto sent = publisher.value()->Publish(frame);
     ASSERT_TRUE(sent.ok()) << sent.error().message;

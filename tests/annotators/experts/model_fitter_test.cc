@@ -69,8 +69,15 @@ TEST(SacModelFitter, CylindersOnTrueRegions) {
       for (const Hypothesis& hyp : cas->hypotheses()) {
         const GroundTruthObject* truth = TruthOf(*cas, MajorityLabel(*cas, hyp));
         ASSERT_NE(truth, nullptr);
-        // Only objects seen well enough to fit: a tenth of their outline at least.
+        // Only objects seen well enough to fit: 150 pixels, and half of the outline they would
+        // show unhidden (the synthetic evaluation's visibility rule): a can behind another in a
+        // shelf row shows a strip of its top, which is FacingCount's business, not the fitter's.
         if (hyp.pixels().size() < 150) continue;
+        const Eigen::Vector3d center_C = cas->frame().X_WC->inverse() * truth->X_WO.translation();
+        const double outline_px = truth->extent_m.x() * truth->extent_m.z() *
+                                  cas->frame().intrinsics.fx * cas->frame().intrinsics.fy /
+                                  (center_C.z() * center_C.z());
+        if (hyp.pixels().size() < 0.5 * outline_px) continue;
         CheckCylinder(*cas, hyp, *truth, e.opening_share,
                       e.scene + " seed " + std::to_string(seed) + " " + e.class_name + " #" +
                           std::to_string(truth->label));
