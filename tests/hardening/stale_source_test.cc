@@ -31,11 +31,11 @@ double TimeScale() {
 
 TEST(StaleSourceTest, AnswersFromTheBeliefStateSayTheyAreStaleOnceTheSensorStops) {
   const int domain = TestDomain();
-  // 1 Hz: stale after max(2 s, four periods) = 4 s without a frame. The long annotator budget
+  // 2 Hz: stale after max(2 s, four periods) = 2 s without a frame. The long annotator budget
   // lets a sanitized daemon's slower annotators finish (they would be stopped, then disabled).
   ChildProcess daemon(
       {BinaryPath("sherlockd"), "--config",
-       testing::WriteConfig("source: {type: dds}\nrate_hz: 1\nannotator_timeout_ms: 3000\n"),
+       testing::WriteConfig("source: {type: dds}\nrate_hz: 2\nannotator_timeout_ms: 3000\n"),
        "--domain", std::to_string(domain)});
   client::ClientOptions options;
   options.domain_id = domain;
