@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <memory>
 #include <iomanip>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 

@@ -8,7 +8,8 @@ namespace sherlock {
 namespace {
 
 // Copies of config/scenes/*.yaml, made by engine/scene/embed_scenes.py.
-constexpr char kBreakfastYaml[] = R"yaml(# The paper's breakfast table: a kitchen counter with drawers below it, and on it a cereal box, a
+constexpr char kBreakfastYaml[] =
+    R"yaml(# The paper's breakfast table: a kitchen counter with drawers below it, and on it a cereal box, a
 # juice carton, a plate with a bowl on it, a cup, a knife and a spoon lying flat, and a glass.
 # World frame: z up, metres; the counter's front faces -y, where the robot stands.
 name: breakfast
@@ -61,7 +62,8 @@ episode:
     - {t: 10.0, action: remove, object: juice}
 )yaml";
 
-constexpr char kChemistryLabYaml[] = R"yaml(# A chemistry-lab bench (the paper's pipetting scenario): bottles with caps, a tube rack with
+constexpr char kChemistryLabYaml[] =
+    R"yaml(# A chemistry-lab bench (the paper's pipetting scenario): bottles with caps, a tube rack with
 # tubes, a pipette tip box and a pipette. World frame: z up, metres; the bench front faces -y.
 name: chemistry-lab
 seed: 11
@@ -92,7 +94,8 @@ objects:
      at: [0.55, 0.5]}
 )yaml";
 
-constexpr char kSupermarketShelfYaml[] = R"yaml(# A supermarket shelf: four shelf floors with products in facings, grey product separators between
+constexpr char kSupermarketShelfYaml[] =
+    R"yaml(# A supermarket shelf: four shelf floors with products in facings, grey product separators between
 # the facings, and price tags with barcodes as thin strips on the floors' front edges. Each facing
 # holds `rows` products one behind the other, pushed to the back (shoppers take from the front).
 # World frame: z up, metres; the shelf faces -y.

@@ -287,12 +287,12 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
                               r.median_ms = l.median_ms;
                               return r;
                             }));
-  SHERLOCK_ASSIGN_OR_RETURN(d->annotators,
-                            AnnotatorPublisher::Create(d->service->participant(), registry,
-                                                       d->continuous_spec));
-  SHERLOCK_ASSIGN_OR_RETURN(d->snapshots,
-                            SnapshotService::Create(d->service->participant(),
-                                                    [raw] { return raw->RenderLatest(); }));
+  SHERLOCK_ASSIGN_OR_RETURN(
+      d->annotators,
+      AnnotatorPublisher::Create(d->service->participant(), registry, d->continuous_spec));
+  SHERLOCK_ASSIGN_OR_RETURN(d->snapshots, SnapshotService::Create(d->service->participant(), [raw] {
+                              return raw->RenderLatest();
+                            }));
   d->loop->Start();
   return std::unique_ptr<Daemon>(new Daemon(std::move(d)));
 }

@@ -179,8 +179,7 @@ Result<std::optional<CountRegion>> RegionOf(const query::Description& d) {
   if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {
     return InvalidArgument("count: (width w) must be a positive length, e.g. (width 30 cm)");
   }
-  return std::optional<CountRegion>(
-      CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2, xyz[2]});
+  return std::optional<CountRegion>(CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2, xyz[2]});
 }
 
 const char* VerbName(query::Verb v) {

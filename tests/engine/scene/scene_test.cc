@@ -90,15 +90,17 @@ TEST(SceneYaml, RowsNeedAShelfFloorAndOneCountPerFacing) {
       "name: s\nsupports:\n  - {id: shelf, kind: shelf, center: [0, 0.3], size: [1, 0.4], "
       "floors: [0.5]}\n  - {id: t, kind: table, center: [2, 0], size: [1, 1]}\nobjects:\n";
   auto bad_count = ParseSceneYaml(
-      shelf + "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
-              "at: [0, 0], on: shelf/0, facings: {count: 2, step: [0.1, 0], rows: [1]}}\n",
+      shelf +
+          "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
+          "at: [0, 0], on: shelf/0, facings: {count: 2, step: [0.1, 0], rows: [1]}}\n",
       "s.yaml");
   ASSERT_FALSE(bad_count.ok());
   EXPECT_EQ(bad_count.status().message(),
             "s.yaml: objects[0] (c).facings: 'rows' must be a list of `count` (2) numbers");
   auto on_table = ParseSceneYaml(
-      shelf + "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
-              "at: [2, 0], on: t, facings: {count: 1, step: [0.1, 0], rows: [2]}}\n",
+      shelf +
+          "  - {id: c, class: Can, kind: cylinder, color: red, diameter: 0.06, height: 0.1, "
+          "at: [2, 0], on: t, facings: {count: 1, step: [0.1, 0], rows: [2]}}\n",
       "s.yaml");
   ASSERT_FALSE(on_table.ok());
   EXPECT_EQ(on_table.status().message(),
