@@ -37,10 +37,12 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
   // point of the cloud into NaN or inf downstream, and so does a finite but extreme one (a focal
   // length of 1e-300 px or a centre at 1e300 px overflows the float back-projection; found by
   // frame_sample_fuzz). Real cameras have focal lengths and centres of a few to 1e5 pixels.
-  constexpr double kMinFocal = 1.0, kMaxPixels = 1e6;
+  constexpr double kMinFocalPx = 1.0, kMaxIntrinsicPx = 1e6;
   const auto in_range = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
-  if (!in_range(w.fx, kMinFocal, kMaxPixels) || !in_range(w.fy, kMinFocal, kMaxPixels) ||
-      !in_range(w.cx, -kMaxPixels, kMaxPixels) || !in_range(w.cy, -kMaxPixels, kMaxPixels)) {
+  if (!in_range(w.fx, kMinFocalPx, kMaxIntrinsicPx) ||
+      !in_range(w.fy, kMinFocalPx, kMaxIntrinsicPx) ||
+      !in_range(w.cx, -kMaxIntrinsicPx, kMaxIntrinsicPx) ||
+      !in_range(w.cy, -kMaxIntrinsicPx, kMaxIntrinsicPx)) {
     return InvalidArgument(who + ": fx and fy must be in [1, 1e6] px, cx and cy in [-1e6, 1e6] px");
   }
   auto f = std::make_shared<Frame>();
