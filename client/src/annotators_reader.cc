@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "client/dds/topics.h"
 #include "client/src/client_impl.h"
+#include "client/src/first_sample.h"
 
 namespace sherlock::client {
 namespace {
@@ -37,52 +37,28 @@ AnnotatorInfo FromWire(const sherlock_wire_AnnotatorInfo& w) {
   return a;
 }
 
-Error ToError(const Status& s) { return Error{static_cast<int>(s.code()), s.message()}; }
-
 }  // namespace
 
 Expected<AnnotatorCatalog> Client::ReadAnnotators(std::chrono::milliseconds timeout) {
-  const dds_entity_t p = impl_->participant.get();
-  auto topic = dds::CreateTopic(p, &sherlock_wire_AnnotatorRegistry_desc, dds::kAnnotatorsTopic);
-  if (!topic.ok()) return ToError(topic.status());
-  auto reader = dds::CreateReader(p, topic->get(), dds::TopicKind::kStatus);
-  if (!reader.ok()) return ToError(reader.status());
-  dds::Entity waitset(dds_create_waitset(p));
-  dds::Entity condition(dds_create_readcondition(reader->get(), DDS_ANY_STATE));
-  dds_waitset_attach(waitset.get(), condition.get(), 0);
-  const auto give_up = std::chrono::steady_clock::now() + timeout;
-  while (true) {
-    void* samples[1] = {nullptr};
-    dds_sample_info_t info;
-    const dds_return_t n = dds_take(reader->get(), samples, &info, 1, 1);
-    if (n > 0 && info.valid_data) {
-      const auto& r = *static_cast<const sherlock_wire_AnnotatorRegistry*>(samples[0]);
-      AnnotatorCatalog catalog;
-      catalog.continuous_pipeline = r.continuous_pipeline;
-      for (uint32_t i = 0; i < r.annotators._length; ++i) {
-        catalog.annotators.push_back(FromWire(r.annotators._buffer[i]));
-      }
-      const uint16_t version = r.protocol_version;
-      dds_return_loan(reader->get(), samples, n);
-      if (version != sherlock_wire_kProtocolVersion) {
-        return Error{static_cast<int>(StatusCode::kFailedPrecondition),
-                     "sherlockd speaks protocol version " + std::to_string(version) +
-                         "; this client speaks " + std::to_string(sherlock_wire_kProtocolVersion)};
-      }
-      std::sort(catalog.annotators.begin(), catalog.annotators.end(),
-                [](const AnnotatorInfo& a, const AnnotatorInfo& b) { return a.name < b.name; });
-      return catalog;
-    }
-    if (n > 0) dds_return_loan(reader->get(), samples, n);
-    const auto left = give_up - std::chrono::steady_clock::now();
-    if (left <= std::chrono::steady_clock::duration::zero()) {
-      return Error{
-          static_cast<int>(StatusCode::kDeadlineExceeded),
-          "no annotator registry from sherlockd within " + std::to_string(timeout.count()) + " ms"};
-    }
-    dds_waitset_wait(waitset.get(), nullptr, 0,
-                     std::chrono::duration_cast<std::chrono::nanoseconds>(left).count());
-  }
+  return TakeFirstSample<sherlock_wire_AnnotatorRegistry>(
+      impl_->participant.get(), &sherlock_wire_AnnotatorRegistry_desc, dds::kAnnotatorsTopic,
+      timeout, "annotator registry",
+      [](const sherlock_wire_AnnotatorRegistry& r) -> Expected<AnnotatorCatalog> {
+        if (r.protocol_version != sherlock_wire_kProtocolVersion) {
+          return Error{static_cast<int>(StatusCode::kFailedPrecondition),
+                       "sherlockd speaks protocol version " + std::to_string(r.protocol_version) +
+                           "; this client speaks " +
+                           std::to_string(sherlock_wire_kProtocolVersion)};
+        }
+        AnnotatorCatalog catalog;
+        catalog.continuous_pipeline = r.continuous_pipeline;
+        for (uint32_t i = 0; i < r.annotators._length; ++i) {
+          catalog.annotators.push_back(FromWire(r.annotators._buffer[i]));
+        }
+        std::sort(catalog.annotators.begin(), catalog.annotators.end(),
+                  [](const AnnotatorInfo& a, const AnnotatorInfo& b) { return a.name < b.name; });
+        return catalog;
+      });
 }
 
 }  // namespace sherlock::client
