@@ -19,22 +19,15 @@
 #include "engine/cas/cas.h"
 #include "engine/cas/views.h"
 #include "server/daemon/frame_wire.h"
+#include "tests/fuzz/fuzz_input.h"
 
 namespace {
+
+using sherlock::fuzz::Take;
 
 void Fail(const char* what) {
   std::fprintf(stderr, "frame_sample_fuzz: %s\n", what);
   std::abort();
-}
-
-template <typename T>
-T Take(const std::uint8_t*& data, std::size_t& size) {
-  T v{};
-  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
 }
 
 // The payload repeated up to n bytes (zeros when there is none).

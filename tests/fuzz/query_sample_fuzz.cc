@@ -18,22 +18,15 @@
 
 #include "engine/query/parser.h"
 #include "server/service/query_wire.h"
+#include "tests/fuzz/fuzz_input.h"
 
 namespace {
+
+using sherlock::fuzz::Take;
 
 void Fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "query_sample_fuzz: %s: %s\n", what, detail.c_str());
   std::abort();
-}
-
-template <typename T>
-T Take(const std::uint8_t*& data, std::size_t& size) {
-  T v{};
-  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
 }
 
 // Copies at most N-1 bytes (the IDL bound) and terminates, as Cyclone's deserializer leaves it.
