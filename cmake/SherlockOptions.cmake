@@ -8,6 +8,11 @@ endif()
 
 if(SHERLOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and frees through its own
+  # "handmade" header, but Debian's PCL was built without ASan and allocates with plain malloc:
+  # a PCL-allocated cloud freed in our code read 8 bytes before the block (VFHSignature308, CI).
+  # ASan's malloc on x86-64 returns 16-byte aligned blocks, so both sides agree on plain malloc.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
