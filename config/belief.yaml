@@ -18,6 +18,7 @@ belief:
     max_view_distance_m: 3.5
     border_px: 20
     occlusion_margin_m: 0.08
+    min_visible_share: 0.5       # of the top face's sampled points, for an object to be expected
     grid_cell_m: 0.25
   filters:
     blur: true

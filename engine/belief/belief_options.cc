@@ -111,6 +111,7 @@ Result<BeliefStateOptions> ParseBeliefStateOptions(const YAML::Node& node,
       {"max_view_distance_m", Scalar(&id.max_view_distance_m)},
       {"border_px", Scalar(&id.border_px)},
       {"occlusion_margin_m", Scalar(&id.occlusion_margin_m)},
+      {"min_visible_share", Scalar(&id.min_visible_share)},
       {"grid_cell_m", Scalar(&id.grid_cell_m)},
   };
   const std::map<std::string, Reader> filter_keys = {
@@ -138,6 +139,9 @@ Result<BeliefStateOptions> ParseBeliefStateOptions(const YAML::Node& node,
   SHERLOCK_RETURN_IF_ERROR(ReadSection(node, where, top_keys));
   if (id.gate_radius_m <= 0) return InvalidArgument(where + ".identity.gate_radius_m: must be > 0");
   if (id.grid_cell_m <= 0) return InvalidArgument(where + ".identity.grid_cell_m: must be > 0");
+  if (!(id.min_visible_share >= 0 && id.min_visible_share <= 1)) {
+    return InvalidArgument(where + ".identity.min_visible_share: must be in [0, 1]");
+  }
   if (id.confirm_after < 1) return InvalidArgument(where + ".identity.confirm_after: must be >= 1");
   return options;
 }

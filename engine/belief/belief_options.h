@@ -54,6 +54,10 @@ struct IdentityOptions {
   /// An object is hidden (not expected) when the depth at its projection is this much nearer
   /// than the object. Default: 0.08 m.
   double occlusion_margin_m = 0.08;
+  /// Share of the sampled points of an object's top face that must be in the image and not
+  /// hidden for the object to be expected in view (judged by points, not its centre alone: an
+  /// object behind another shows its top). Default: 0.5.
+  double min_visible_share = 0.5;
   /// Cell size of the spatial grid over objects. Default: 0.25 m.
   double grid_cell_m = 0.25;
 };

@@ -129,6 +129,14 @@ std::string BeliefState::RegionOf(const Eigen::Vector3d& p_W) const {
 UpdateReport BeliefState::Update(const Cas& cas) {
   UpdateReport report;
   report.verdict = filter_.Judge(cas);
+  // An unchanged scene changes nothing believed, but a tentative object is confirmed by counting
+  // the frames it is seen in: skipping would leave what a still camera saw first tentative for
+  // good (a daemon fed a recording at twice its rate saw one of two views only, and believed
+  // nothing). So such a frame is used until nothing is tentative.
+  if (report.verdict == FrameVerdict::kStaticScene &&
+      std::any_of(objects_.begin(), objects_.end(), [](const auto& o) { return !o->confirmed; })) {
+    report.verdict = FrameVerdict::kUse;
+  }
   if (report.verdict != FrameVerdict::kUse) return report;
   const Frame& frame = cas.frame();
   CameraView view{frame.X_WC, frame.intrinsics, &frame.depth_m, frame.stamp_ns};
@@ -154,19 +162,40 @@ double BeliefState::AppearanceCost(const Observation& obs, const BeliefObject& o
 
 bool BeliefState::ExpectedVisible(const BeliefObject& object, const CameraView& view) const {
   const IdentityOptions& o = options_.identity;
-  const Eigen::Vector3d p_C =
-      view.X_WC ? Eigen::Vector3d(view.X_WC->inverse() * object.position_W) : object.position_W;
-  if (p_C.z() < 0.2 || p_C.norm() > o.max_view_distance_m) return false;
-  const Eigen::Vector2f uv = view.intrinsics.Project(p_C.cast<float>());
-  const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-  if (u < o.border_px || v < o.border_px || u >= view.intrinsics.width - o.border_px ||
-      v >= view.intrinsics.height - o.border_px) {
-    return false;
+  const Eigen::Isometry3d X_CW = view.X_WC ? view.X_WC->inverse() : Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d centre_C = X_CW * object.position_W;
+  if (centre_C.z() < 0.2 || centre_C.norm() > o.max_view_distance_m) return false;
+  const bool has_depth = view.depth_m != nullptr && view.depth_m->width() == view.intrinsics.width;
+  // Points on the object's top face (its centre and a 3 x 3 grid a little inside its edges): the
+  // centre alone misjudges an object behind another, whose centre is hidden while its top shows
+  // (judged hidden, it is never missed once picked) or the reverse. The object counts as visible
+  // when enough of the points project inside the image onto a depth that does not hide them.
+  const double top_z = object.position_W.z() + 0.5 * object.extent_m.z();
+  const double half_x = 0.35 * object.extent_m.x(), half_y = 0.35 * object.extent_m.y();
+  int points = 0, visible = 0;
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      ++points;
+      const Eigen::Vector3d p_W(object.position_W.x() + i * half_x,
+                                object.position_W.y() + j * half_y, top_z);
+      const Eigen::Vector3d p_C = X_CW * p_W;
+      if (p_C.z() < 0.2) continue;
+      const Eigen::Vector2f uv = view.intrinsics.Project(p_C.cast<float>());
+      const long u = std::lround(uv.x()), v = std::lround(uv.y());
+      if (u < o.border_px || v < o.border_px || u >= view.intrinsics.width - o.border_px ||
+          v >= view.intrinsics.height - o.border_px) {
+        continue;
+      }
+      if (!has_depth) {
+        ++visible;
+        continue;
+      }
+      const float depth = view.depth_m->data()[static_cast<size_t>(v) * view.depth_m->width() + u];
+      // No depth there: cannot tell, so not counted as seen.
+      if (std::isfinite(depth) && depth >= p_C.z() - o.occlusion_margin_m) ++visible;
+    }
   }
-  if (view.depth_m == nullptr || view.depth_m->width() != view.intrinsics.width) return true;
-  const float depth = view.depth_m->data()[static_cast<size_t>(v) * view.depth_m->width() + u];
-  if (!std::isfinite(depth)) return false;  // no depth there: cannot tell
-  return depth >= p_C.z() - 0.5 * object.extent_m.maxCoeff() - o.occlusion_margin_m;
+  return visible >= o.min_visible_share * points;
 }
 
 void BeliefState::Absorb(const Observation& obs, int64_t stamp_ns, bool jump,

@@ -1,9 +1,12 @@
 #include "engine/belief/paper_episodes.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "engine/belief/belief_state.h"
 #include "engine/belief/world_snapshot.h"
@@ -29,24 +32,37 @@ std::string At(const Eigen::Vector3d& p) {
   return text;
 }
 
-// Ground truth enters only here, after the run.
+// Ground truth enters only here, after the run. One to one: each true object is matched to at
+// most one confirmed belief object and each belief object to at most one true object, nearest
+// pairs first (a duplicate next to a true object is spurious, not a second hit).
 void ScoreAgainstTruth(const Scene& scene, const WorldSnapshot& snapshot, EpisodeOutcome* out) {
   const auto believed = snapshot.Confirmed();
-  std::vector<char> used(believed.size(), 0);
-  for (const SceneObject& object : scene.objects) {
-    const Eigen::Vector3d centre = object.X_WO.translation();
-    bool found = false;
-    for (size_t i = 0; i < believed.size(); ++i) {
-      // Object poses are at their base; belief positions at the box centre.
-      const Eigen::Vector3d d = believed[i]->position_W - centre;
-      if (Eigen::Vector2d(d.x(), d.y()).norm() < kScoreRadius_m) found = true, used[i] = 1;
+  std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, true, believed)
+  for (size_t t = 0; t < scene.objects.size(); ++t) {
+    // Object poses are at their base; belief positions at the box centre: compare on the ground.
+    const Eigen::Vector3d centre = scene.objects[t].X_WO.translation();
+    for (size_t b = 0; b < believed.size(); ++b) {
+      const Eigen::Vector3d d = believed[b]->position_W - centre;
+      const double distance = Eigen::Vector2d(d.x(), d.y()).norm();
+      if (distance < kScoreRadius_m) pairs.emplace_back(distance, t, b);
     }
-    if (!found) out->lost.push_back(object.id + " at " + At(centre));
   }
-  for (size_t i = 0; i < believed.size(); ++i) {
-    if (used[i]) continue;
-    out->spurious.push_back(believed[i]->id + " at " + At(believed[i]->position_W) + ", " +
-                            std::to_string(believed[i]->observations) + " observations");
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> true_used(scene.objects.size(), 0), believed_used(believed.size(), 0);
+  for (const auto& [distance, t, b] : pairs) {
+    if (true_used[t] || believed_used[b]) continue;
+    true_used[t] = believed_used[b] = 1;
+    ++out->matched_one_to_one;
+  }
+  for (size_t t = 0; t < scene.objects.size(); ++t) {
+    if (!true_used[t]) {
+      out->lost.push_back(scene.objects[t].id + " at " + At(scene.objects[t].X_WO.translation()));
+    }
+  }
+  for (size_t b = 0; b < believed.size(); ++b) {
+    if (believed_used[b]) continue;
+    out->spurious.push_back(believed[b]->id + " at " + At(believed[b]->position_W) + ", " +
+                            std::to_string(believed[b]->observations) + " observations");
   }
 }
 
@@ -73,18 +89,44 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   // Places on a grid over the counter with room to spare, so objects never touch; the free
   // places are where picked objects go.
-  std::vector<std::pair<double, double>> places;
+  struct Place {
+    double x, y;
+    int row;  // 0 nearest the robot
+  };
+  std::vector<Place> places;
   const int columns = 9, rows = 4;
   for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < columns; ++c) {
-      places.emplace_back(-0.68 + c * 0.17, 0.05 + r * 0.16);
-    }
+    for (int c = 0; c < columns; ++c) places.push_back({-0.68 + c * 0.17, 0.05 + r * 0.16, r});
   }
   std::shuffle(places.begin(), places.end(), rng);
   const int needed = spec.objects + spec.tasks;
   if (needed > static_cast<int>(places.size())) {
     return InvalidArgument("paper episode: " + std::to_string(needed) + " places needed, " +
                            std::to_string(places.size()) + " on the counter");
+  }
+  // Objects are set out as people set a counter in front of a robot: the farther the row, the
+  // taller the objects (each row 3 cm taller, 3 cm of spread), so every object shows its top
+  // over those in front of it from the robot's head. With heights drawn at random a tall box
+  // in front hid a lower one behind it from every view, an object no perceiver could count.
+  auto height_in_row = [&](int row) { return 0.07 + 0.03 * row + 0.03 * unit(rng); };
+  // A picked object goes to a free place in its own row (the nearest row when its row is full),
+  // which keeps the rows' heights in order.
+  std::vector<int> destination(spec.tasks, -1);
+  {
+    std::vector<char> taken(places.size(), 0);
+    for (int i = 0; i < spec.objects; ++i) taken[i] = 1;
+    for (int k = 0; k < spec.tasks; ++k) {
+      const int row = places[k % spec.objects].row;
+      int best = -1;
+      for (size_t p = spec.objects; p < places.size(); ++p) {
+        if (taken[p]) continue;
+        if (best < 0 || std::abs(places[p].row - row) < std::abs(places[best].row - row)) {
+          best = static_cast<int>(p);
+        }
+      }
+      destination[k] = best;  // there are needed <= places.size() places, so one is free
+      taken[best] = 1;
+    }
   }
   const double duration_s = 6.0 + 2.0 * spec.tasks;
   std::ostringstream y;
@@ -95,14 +137,14 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
   for (int i = 0; i < spec.objects; ++i) {
     const char* color = kColors[(i + seed) % std::size(kColors)];
     const double w = 0.06 + 0.04 * unit(rng), d = 0.06 + 0.03 * unit(rng);
-    const double h = 0.08 + 0.12 * unit(rng);
+    const double h = height_in_row(places[i].row);
     if (i % 3 == 2) {
       y << "  - {id: o" << i << ", class: Can, kind: cylinder, color: " << color
-        << ", diameter: " << d << ", height: " << h << ", at: [" << places[i].first << ", "
-        << places[i].second << "]}\n";
+        << ", diameter: " << d << ", height: " << h << ", at: [" << places[i].x << ", "
+        << places[i].y << "]}\n";
     } else {
       y << "  - {id: o" << i << ", class: Box, kind: box, color: " << color << ", size: [" << w
-        << ", " << d << ", " << h << "], at: [" << places[i].first << ", " << places[i].second
+        << ", " << d << ", " << h << "], at: [" << places[i].x << ", " << places[i].y
         << "], yaw_deg: " << static_cast<int>(unit(rng) * 40 - 20) << "}\n";
     }
   }
@@ -127,7 +169,7 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
     const double at_s = 1.0 + 2.0 * k + 1.0;
     y << "    - {t: " << at_s << ", action: pick, object: o" << object << ", lift_m: 0.3}\n";
     y << "    - {t: " << at_s + 0.6 << ", action: move, object: o" << object << ", at: ["
-      << places[spec.objects + k].first << ", " << places[spec.objects + k].second << "]}\n";
+      << places[destination[k]].x << ", " << places[destination[k]].y << "]}\n";
     // Set down on the counter at the new place (a move keeps the height; a negative lift lowers).
     y << "    - {t: " << at_s + 1.0 << ", action: pick, object: o" << object << ", lift_m: -0.3}\n";
   }

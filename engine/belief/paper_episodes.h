@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct PaperEpisodeSpec {
   int robosherlock_filters_on = 9;
 };
 
+/// Seeds of the episode scenes. Tuning (the belief state's options, the visibility test, the scene
+/// layout) looked at seeds 1-101, 2001 and 3001; `sherlock fusion` learns on 1-8 and scores
+/// 1001-1002. kPaperEpisodeHeldOutSeed and up were never looked at while tuning: the acceptance
+/// table (`sherlock episodes`, paper_episodes_table_test) is run on them.
+constexpr uint64_t kPaperEpisodeHeldOutSeed = 4001;
+
 /// The paper's four: 9 / 15 / 20 / 25 objects, 3 / 4 / 6 / 10 tasks.
 const std::vector<PaperEpisodeSpec>& PaperEpisodes();
 
@@ -38,9 +45,12 @@ struct EpisodeOutcome {
   int frames = 0;
   int frames_used = 0;
   int ids_kept_through_moves = 0;  // moved objects whose belief object followed them
-  /// Scored after the run against where the objects finally are: true objects with no confirmed
-  /// belief object within 0.1 m ("o3 at (x, y)"), and confirmed belief objects with no true object
-  /// there ("obj-7 at (x, y), 12 observations").
+  /// True objects matched one to one to a confirmed belief object within 0.1 m of where the
+  /// object finally is: the episode is exact when this equals both counts.
+  int matched_one_to_one = 0;
+  /// Scored after the run, one to one: true objects left without a confirmed belief object
+  /// ("o3 at (x, y)"), and confirmed belief objects left without a true object ("obj-7 at (x, y),
+  /// 12 observations"), duplicates of a matched object included.
   std::vector<std::string> lost;
   std::vector<std::string> spurious;
 };

@@ -17,13 +17,14 @@ int main(int argc, char** argv) {
   CLI::App app{"Rebuild the paper's pick-and-place episodes table for Sherlock"};
   app.name("sherlock episodes");
   std::string pipeline_name = "continuous";
-  // Tuning looked at seeds 1-101 and 2001; 3001 and above are held out.
-  uint64_t seed = 3001;
+  // Tuning looked at seeds 1-101, 2001 and 3001; kPaperEpisodeHeldOutSeed (4001) and up are held
+  // out (paper_episodes.h).
+  uint64_t seed = kPaperEpisodeHeldOutSeed;
   double rate_hz = 10.0;
   app.add_option("--pipeline", pipeline_name, "pipeline name in config/pipelines, or a file")
       ->capture_default_str();
   app.add_option("--seed", seed,
-                 "scene seed (1-101 and 2001 were used for tuning; 3001 and up are held out)")
+                 "scene seed (1-101, 2001 and 3001 were used for tuning; 4001 and up are held out)")
       ->capture_default_str();
   app.add_option("--rate", rate_hz, "frame rate in Hz")->capture_default_str();
   bool explain = false;
@@ -48,8 +49,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sherlock episodes: %s\n", pipeline.status().ToString().c_str());
     return 2;
   }
-  std::printf("%-8s %-6s %-6s | %-13s %-13s | %-13s %-13s\n", "objects", "tasks", "frames",
-              "RS filters off", "RS filters on", "filters off", "filters on");
+  std::printf("%-8s %-6s %-6s | %-13s %-13s | %-13s %-13s %-10s\n", "objects", "tasks", "frames",
+              "RS filters off", "RS filters on", "filters off", "filters on", "on: 1-to-1");
   int exact = 0;
   int episodes = 0;
   for (const PaperEpisodeSpec& episode : PaperEpisodes()) {
@@ -97,13 +98,18 @@ int main(int argc, char** argv) {
         }
       }
     }
-    exact += with_on->believed_objects == with_on->true_objects;
-    std::printf("%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d (%d of %d frames used)\n",
+    // Exact means the right objects, not just the right number: every true object matched one to
+    // one to a belief object and no belief object left over.
+    exact += with_on->matched_one_to_one == with_on->true_objects &&
+             with_on->believed_objects == with_on->true_objects;
+    std::printf("%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d %-10d (%d of %d frames used)\n",
                 episode.objects, episode.tasks, with_on->frames, episode.robosherlock_filters_off,
                 episode.robosherlock_filters_on, with_off->believed_objects,
-                with_on->believed_objects, with_on->frames_used, with_on->frames);
+                with_on->believed_objects, with_on->matched_one_to_one, with_on->frames_used,
+                with_on->frames);
     std::fflush(stdout);
   }
-  std::printf("filters on: exact count in %d of %d episodes\n", exact, episodes);
+  std::printf("filters on: exactly the true objects (one to one) in %d of %d episodes\n", exact,
+              episodes);
   return exact == episodes ? 0 : 1;
 }

@@ -4,8 +4,9 @@ sherlock_test(belief_test
               LIBS sherlock::belief yaml-cpp)
 # Forks children and SIGKILLs them: its own target so that sanitizer stages can treat it apart.
 sherlock_test(belief_store_test SOURCES belief_store_test.cc LIBS sherlock::belief)
-# The paper's episodes at a reduced frame rate (the full ones: `sherlock episodes`).
-sherlock_test(paper_episodes_test SOURCES paper_episodes_test.cc
+# The paper's four episodes at a reduced frame rate, filters on and off (the full ones: `sherlock
+# episodes`).
+sherlock_test(paper_episodes_table_test SOURCES paper_episodes_table_test.cc
               LIBS sherlock::belief sherlock::annotators LABELS slow)
 # Fusion scored on the paper episodes of held-out seeds with the shipped reliabilities
 # (config/reliabilities.yaml, learned by `sherlock fusion --learn` on seeds 1-8).

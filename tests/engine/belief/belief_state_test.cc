@@ -119,6 +119,36 @@ TEST(BeliefState, OccludedObjectsAreNotMissed) {
   EXPECT_FALSE(state->Snapshot()->Find("obj-1")->disappeared);
 }
 
+// An object behind a nearer one: the nearer one hides its centre but not its top. Once it is
+// gone, the empty space above the front object must count as a miss (judged at the centre alone,
+// it stayed "hidden" for ever and a picked back-row object was never marked disappeared).
+TEST(BeliefState, AnObjectWhoseTopShowsOverANearerOneIsMissedWhenGone) {
+  auto state = Make();
+  for (int f = 0; f < 3; ++f) state->Integrate({Obs(0, {0, 0, 0}, 3)}, ViewAt(f * kSecond));
+  CameraView view = ViewAt(3 * kSecond);
+  // Rows from just above the object's centre down: a nearer object at 1.0 m; above: the far wall.
+  const int centre_row =
+      static_cast<int>(view.intrinsics.Project(Eigen::Vector3f(0.0f, 0.0f, 1.5f)).y());
+  const int top_row = static_cast<int>(
+      view.intrinsics.Project(Eigen::Vector3f(0.0f, -0.05f, 1.5f)).y());  // camera y is down
+  ASSERT_LT(top_row, centre_row - 6);
+  DepthImage depth(view.intrinsics.width, view.intrinsics.height);
+  for (int v = 0; v < depth.height(); ++v) {
+    for (int u = 0; u < depth.width(); ++u) {
+      depth.data()[static_cast<size_t>(v) * depth.width() + u] = v > centre_row - 4 ? 1.0f : 3.0f;
+    }
+  }
+  UpdateReport report;
+  for (int f = 3; f < 6; ++f) {
+    view = ViewAt(f * kSecond);
+    view.depth_m = &depth;
+    report = state->Integrate({}, view);
+    EXPECT_EQ(report.missed, 1) << "frame " << f;
+  }
+  EXPECT_EQ(report.disappeared, 1);
+  EXPECT_TRUE(state->Snapshot()->Find("obj-1")->disappeared);
+}
+
 TEST(BeliefState, PickedAndPlacedObjectKeepsItsId) {
   auto state = Make();
   for (int f = 0; f < 4; ++f) {

@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include "annotators/register.h"
+#include "engine/belief/paper_episodes.h"
+#include "engine/pipeline/pipeline.h"
+#include "engine/pipeline/pipeline_spec.h"
+
+namespace sherlock {
+namespace {
+
+// CI's run of the whole `sherlock episodes` table at a reduced frame rate (2 Hz; the benchmark
+// command runs 10 Hz) through the default continuous pipeline: the acceptance, episode by
+// episode, on the held-out seed kPaperEpisodeHeldOutSeed (paper_episodes.h lists the tuning seeds).
+// "Exactly the true objects" is scored one to one by place, not as a count: a lost object and a
+// duplicate must not cancel out.
+class PaperEpisodeTable : public testing::TestWithParam<int> {};
+
+TEST_P(PaperEpisodeTable, FiltersOnGiveTheTrueCountAndOffFewerSpuriousThanRoboSherlock) {
+  const PaperEpisodeSpec& episode = PaperEpisodes()[GetParam()];
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  auto scene = MakePaperEpisodeScene(episode, kPaperEpisodeHeldOutSeed, 2.0);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  BeliefStateOptions on;
+  on.regions = PaperEpisodeRegions();
+  BeliefStateOptions off = on;
+  off.filters.blur = off.filters.camera_motion = off.filters.static_scene = false;
+  off.filters.region_of_interest = false;
+
+  auto with_on = RunEpisode(*scene, *pipeline, on);
+  ASSERT_TRUE(with_on.ok()) << with_on.status();
+  EXPECT_EQ(with_on->true_objects, episode.objects);
+  EXPECT_EQ(with_on->believed_objects, episode.objects);
+  EXPECT_EQ(with_on->matched_one_to_one, episode.objects);
+  EXPECT_TRUE(with_on->lost.empty()) << with_on->lost.front();
+  EXPECT_TRUE(with_on->spurious.empty()) << with_on->spurious.front();
+  EXPECT_LT(with_on->frames_used, with_on->frames);  // blurred and moving frames were dropped
+
+  auto with_off = RunEpisode(*scene, *pipeline, off);
+  ASSERT_TRUE(with_off.ok()) << with_off.status();
+  EXPECT_GT(with_off->believed_objects, 0);
+  EXPECT_LT(with_off->believed_objects - episode.objects,
+            episode.robosherlock_filters_off - episode.objects);
+  EXPECT_EQ(with_off->frames_used, with_off->frames);  // nothing filtered
+}
+
+INSTANTIATE_TEST_SUITE_P(FourEpisodes, PaperEpisodeTable, testing::Values(0, 1, 2, 3),
+                         [](const testing::TestParamInfo<int>& param_info) {
+                           return std::to_string(PaperEpisodes()[param_info.param].objects) +
+                                  "Objects";
+                         });
+
+}  // namespace
+}  // namespace sherlock
