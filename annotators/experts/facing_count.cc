@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "annotators/experts/shelf_floors.h"
@@ -63,6 +64,15 @@ Result<FacingCount> CountFacing(const Cas& cas, const FacingSpec& facing,
   const Eigen::Isometry3d& X_WC = *cas.frame().X_WC;
   const Eigen::Vector3f p_C = (X_WC.inverse() * facing.front_W).cast<float>();
   const float along_c = a.Along(p_C);
+  if (along_c < front.along_min_m || along_c > front.along_max_m) {
+    char what[200];
+    std::snprintf(what, sizeof what,
+                  "FacingCount: the facing at (%.3f %.3f %.3f) is not in view (the shelf front "
+                  "seen spans %.3f m to %.3f m along it, the facing is at %.3f m)",
+                  facing.front_W.x(), facing.front_W.y(), facing.front_W.z(), front.along_min_m,
+                  front.along_max_m, along_c);
+    return NotFound(what);
+  }
   // The floor: the fitted edge nearest the facing's height, if one is near enough.
   float floor_h = a.Height(p_C);
   float best = static_cast<float>(o.floor_snap_m);
@@ -156,11 +166,10 @@ FacingCountAnnotator::FacingCountAnnotator(const ParameterMap& params)
 }
 
 Status FacingCountAnnotator::Process(Cas& cas, const RunContext& context) {
-  auto counted = CountFacing(cas, facing_, options_);
-  if (!counted.ok()) {
-    if (counted.status().code() == StatusCode::kNotFound) return Status::Ok();
-    return counted.status();
-  }
+  // A facing the frame does not show is an error naming what is missing (a count then says
+  // why, instead of 0).
+  SHERLOCK_ASSIGN_OR_RETURN(const FacingCount counted_facing, CountFacing(cas, facing_, options_));
+  const FacingCount* counted = &counted_facing;
   if (context.ShouldStop()) return Cancelled("FacingCount: told to stop");
   // The facing's image region: the pixels whose rays pass through its front opening.
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);

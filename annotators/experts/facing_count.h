@@ -54,8 +54,9 @@ Result<FacingCount> CountFacing(const Cas& cas, const FacingSpec& facing,
 
 /// The facing count as an annotator, the facing and the product size given as parameters: one
 /// hypothesis per product counted (the facing's pixels, each with Pose at its place in the row,
-/// Classification `product_class`, Detection "counted by volume"). The daemon's count query
-/// calls CountFacing directly with the facing of the query.
+/// Classification `product_class`, Detection "counted by volume"); CountFacing's errors (no
+/// shelf front or back panel seen) are its own. The planner adds it, with the facing and the
+/// product's size of a count query as parameters, for counts of products of known size.
 /// Task-specific generator. Inputs: views cloud, normals. Thread-safety: Process() is reentrant.
 class FacingCountAnnotator final : public Annotator {
  public:

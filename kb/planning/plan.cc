@@ -10,7 +10,8 @@ PipelineSpec Plan::ToPipelineSpec(const std::string& name) const {
   for (const PlannedStep& step : steps) {
     const auto it = std::find_if(continuous_steps.begin(), continuous_steps.end(),
                                  [&](const StepSpec& s) { return s.annotator == step.annotator; });
-    spec.steps.push_back(it != continuous_steps.end() ? *it : StepSpec{step.annotator, {}});
+    spec.steps.push_back(it != continuous_steps.end() ? *it
+                                                      : StepSpec{step.annotator, step.params});
   }
   return spec;
 }

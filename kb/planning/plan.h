@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct PlannedStep {
   std::string reason;
   bool from_continuous = false;
   std::vector<RegionRestriction> regions;  // hypothesis generators only; empty: whole frame
+  /// Parameters the query sets (a count's facing); the others keep their defaults.
+  std::map<std::string, ParameterValue> params;
 };
 
 /// A pipeline the planner made for a query, in an order that respects every dependency.
@@ -31,6 +34,9 @@ struct Plan {
   /// What the planner decided that is not a step: class expansions, approximations, visual
   /// properties of expanded classes that cannot be perceived.
   std::vector<std::string> notes;
+  /// A count by volume: the expert whose hypotheses are the products counted (FacingCount).
+  /// Empty for every other plan.
+  std::string counting_expert;
 
   /// The steps as a pipeline (default parameters; continuous steps keep theirs).
   PipelineSpec ToPipelineSpec(const std::string& name) const;

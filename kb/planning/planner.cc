@@ -1,6 +1,7 @@
 #include "kb/planning/planner.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -8,6 +9,7 @@
 #include "engine/query/keywords.h"
 #include "engine/query/printer.h"
 #include "kb/planning/attribute_bindings.h"
+#include "kb/planning/count_region.h"
 #include "kb/planning/expert_rules.h"
 
 namespace sherlock::kb {
@@ -109,6 +111,60 @@ class PlanBuilder {
     return Keyword(keyword);
   }
 
+  // A count by volume (the paper's "count product AN... in a facing"): the expert the knowledge
+  // base names for counting objects of the class (sk:servesAttribute "count"), told the facing
+  // and the product's size, after only the continuous steps that make what it reads. Nothing
+  // else of the continuous pipeline runs: a count needs no object hypotheses, colours or shapes.
+  Status CountByVolume(const PipelineSpec& continuous, ClassId cls,
+                       const std::array<double, 3>& size_m, const CountRegion& region) {
+    const std::string name = p_.kb_.ontology().Class(cls).local_name;
+    const InspectedObject object{cls, {}};
+    const AnnotatorDescriptor* expert = nullptr;
+    std::string why;
+    for (const ExpertRule& rule : rules_) {
+      if (std::find(rule.serves.begin(), rule.serves.end(), "count") == rule.serves.end()) continue;
+      why.clear();
+      if (!RuleApplies(p_.kb_, rule, object, &why)) continue;
+      expert = p_.registry_.Find(rule.annotator);
+      if (expert != nullptr) break;
+    }
+    if (expert == nullptr) {
+      return FailedPrecondition("count: the knowledge base names no expert that counts " + name +
+                                " by volume");
+    }
+    const std::map<std::string, ParameterValue> params = {
+        {"facing_x", region.x},          {"facing_y", region.y},
+        {"facing_z", region.z},          {"width_m", region.width_m},
+        {"product_width_m", size_m[0]},  {"product_depth_m", size_m[1]},
+        {"product_height_m", size_m[2]}, {"product_class", name}};
+    for (const auto& [parameter, value] : params) {
+      const bool known = std::any_of(expert->parameters.begin(), expert->parameters.end(),
+                                     [&](const ParameterSpec& p) { return p.name == parameter; });
+      if (!known) {
+        return FailedPrecondition("count: " + expert->name + " takes no parameter '" + parameter +
+                                  "' for the facing");
+      }
+    }
+    SHERLOCK_RETURN_IF_ERROR(StartWithProducersOf(continuous, *expert));
+    char reason[240];
+    std::snprintf(reason, sizeof reason,
+                  "count of %s in the facing at (%.3f %.3f %.3f), %.1f cm wide: by volume, one %s "
+                  "is %.3f m deep",
+                  name.c_str(), region.x, region.y, region.z, 100 * region.width_m, name.c_str(),
+                  size_m[1]);
+    SHERLOCK_RETURN_IF_ERROR(
+        Add(*expert, std::string(reason) + (why.empty() ? "" : " (" + why + ")")));
+    order_.back().params = params;  // Add put it last: its inputs were all planned already
+    plan_.counting_expert = expert->name;
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "one %s is %g x %g x %g m (sk:productWidth, productDepth, productHeight); "
+                  "products hidden behind the first are counted",
+                  name.c_str(), size_m[0], size_m[1], size_m[2]);
+    plan_.notes.push_back(note);
+    return Status::Ok();
+  }
+
   Status Refuse(const std::string& asked, const OutOfScopeExpert& expert) const {
     return FailedPrecondition(asked + " asks for " + expert.name +
                               ", which Sherlock refuses: " + expert.refusal);
@@ -138,7 +194,45 @@ class PlanBuilder {
     const AnnotatorDescriptor* descriptor;
     std::string reason;
     bool from_continuous = false;
+    std::map<std::string, ParameterValue> params;  // set by the query
   };
+
+  // Only the continuous steps that make what `d` reads (and what those read), in their order.
+  Status StartWithProducersOf(const PipelineSpec& continuous, const AnnotatorDescriptor& d) {
+    std::vector<const AnnotatorDescriptor*> steps;
+    for (const StepSpec& step : continuous.steps) {
+      const AnnotatorDescriptor* s = p_.registry_.Find(step.annotator);
+      if (s == nullptr) {
+        return NotFound("continuous pipeline '" + continuous.name + "': no annotator '" +
+                        step.annotator + "'");
+      }
+      steps.push_back(s);
+    }
+    std::set<std::pair<std::string, bool>> needed;  // (type, is_view)
+    const auto need_inputs_of = [&](const AnnotatorDescriptor& a) {
+      for (const auto& v : a.input_views) {
+        if (!IsSensorView(v)) needed.insert({v, true});
+      }
+      for (const auto& t : a.input_annotations) needed.insert({t, false});
+    };
+    need_inputs_of(d);
+    std::vector<char> keep(steps.size(), 0);
+    for (size_t i = steps.size(); i-- > 0;) {
+      for (const auto& [type, is_view] : needed) {
+        const OutputSpec* out = steps[i]->Output(type);
+        if (out != nullptr && out->is_view == is_view) keep[i] = 1;
+      }
+      if (keep[i]) need_inputs_of(*steps[i]);
+    }
+    for (size_t i = 0; i < steps.size(); ++i) {
+      if (!keep[i] || Planned(steps[i]->name)) continue;
+      SHERLOCK_RETURN_IF_ERROR(CheckCapabilities(*steps[i], "in the continuous pipeline"));
+      order_.push_back(
+          {steps[i], "continuous pipeline step, makes what " + d.name + " reads", true});
+      plan_.continuous_steps.push_back(continuous.steps[i]);
+    }
+    return Status::Ok();
+  }
 
   bool Planned(const std::string& name) const {
     return std::any_of(order_.begin(), order_.end(),
@@ -452,8 +546,11 @@ class PlanBuilder {
         return FailedPrecondition("the prerequisites form a cycle among: " + Join(stuck));
       }
       done[next] = 1;
-      plan_.steps.push_back(
-          {order_[next].descriptor->name, order_[next].reason, order_[next].from_continuous, {}});
+      plan_.steps.push_back({order_[next].descriptor->name,
+                             order_[next].reason,
+                             order_[next].from_continuous,
+                             {},
+                             order_[next].params});
     }
     return Status::Ok();
   }
@@ -515,7 +612,23 @@ Result<Plan> Planner::PlanQuery(const query::Query& query, const PipelineSpec& c
   }
   if (const auto* task = std::get_if<query::TaskQuery>(&query.body)) {
     if (!task->target) return InvalidArgument("a task without a target needs no pipeline");
-    return PlanDescription(*task->target, continuous, beliefs);
+    if (task->verb != query::Verb::kCount)
+      return PlanDescription(*task->target, continuous, beliefs);
+    // A count: of a product of known size in a facing, by volume; else of the believed objects
+    // that match its target (in its region), which a detect of the target finds.
+    SHERLOCK_ASSIGN_OR_RETURN(std::optional<CountRegion> region, CountRegionOf(*task->target));
+    const query::Description target = WithoutTaskAttributes(*task->target);
+    if (region) {
+      auto cls = kb_.FindClass(ClassNamed(target));
+      const auto size = cls.ok() ? ProductSize(kb_, *cls) : std::nullopt;
+      if (size) {
+        PlanBuilder builder(*this, beliefs);
+        SHERLOCK_RETURN_IF_ERROR(builder.CountByVolume(continuous, *cls, *size, *region));
+        SHERLOCK_RETURN_IF_ERROR(builder.Finish());
+        return builder.TakePlan();
+      }
+    }
+    return PlanDescription(target, continuous, beliefs);
   }
   const auto& inspect = std::get<query::InspectQuery>(query.body);
   PlanBuilder builder(*this, beliefs);

@@ -9,6 +9,7 @@
 #include "engine/query/printer.h"
 #include "engine/query/units.h"
 #include "kb/matching/candidate_from_cas.h"
+#include "kb/planning/count_region.h"
 #include "server/daemon/answer_format.h"
 #include "server/daemon/belief_candidates.h"
 
@@ -143,45 +144,6 @@ std::optional<std::string> TargetId(const query::Description& d) {
   return std::nullopt;
 }
 
-// The description without the attributes the task reads itself (id, pose, width).
-query::Description WithoutTaskAttributes(const query::Description& d) {
-  query::Description out = d;
-  std::erase_if(out.attributes, [](const query::Attribute& a) {
-    return a.name == "id" || a.name == "pose" || a.name == "width";
-  });
-  return out;
-}
-
-// A count's region: a square of side `width` (metres) around the (x y z) of `pose`, seen from
-// above (the facing of a shelf, a part of a table). Absent when the target gives neither.
-struct CountRegion {
-  double x = 0, y = 0, half_width_m = 0, z = 0;
-};
-
-Result<std::optional<CountRegion>> RegionOf(const query::Description& d) {
-  const query::Attribute* pose = d.Find("pose");
-  const query::Attribute* width = d.Find("width");
-  if (pose == nullptr && width == nullptr) return std::optional<CountRegion>();
-  if (pose == nullptr || width == nullptr) {
-    return InvalidArgument("count: a region needs both (pose (x y z)) and (width w)");
-  }
-  const auto* list = std::get_if<query::List>(&pose->value.node);
-  std::vector<double> xyz;
-  if (list != nullptr) {
-    for (const auto& v : list->items) {
-      if (const auto* n = std::get_if<query::Number>(&v.node)) xyz.push_back(query::InBaseUnit(*n));
-    }
-  }
-  if (list == nullptr || xyz.size() < 3 || xyz.size() != list->items.size()) {
-    return InvalidArgument("count: (pose ...) must be a list of numbers, (pose (x y z)) in metres");
-  }
-  const auto* w = std::get_if<query::Number>(&width->value.node);
-  if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {
-    return InvalidArgument("count: (width w) must be a positive length, e.g. (width 30 cm)");
-  }
-  return std::optional<CountRegion>(CountRegion{xyz[0], xyz[1], query::InBaseUnit(*w) / 2, xyz[2]});
-}
-
 const char* VerbName(query::Verb v) {
   return v == query::Verb::kTrack ? "track" : v == query::Verb::kScan ? "scan" : "count";
 }
@@ -209,7 +171,7 @@ void PerceptionHandler::Task(const IncomingQuery& incoming, const query::TaskQue
   }
   switch (task.verb) {
     case query::Verb::kCount:
-      Count(*task.target, sink);
+      Count(task, sink);
       return;
     case query::Verb::kTrack:
       Track(incoming, *task.target, sink);
@@ -220,15 +182,24 @@ void PerceptionHandler::Task(const IncomingQuery& incoming, const query::TaskQue
   }
 }
 
-void PerceptionHandler::Count(const query::Description& target, AnswerSink& sink) {
-  auto region = RegionOf(target);
+void PerceptionHandler::Count(const query::TaskQuery& task, AnswerSink& sink) {
+  auto region = kb::CountRegionOf(*task.target);
   if (!region.ok()) {
     sink.Finish(region.status());
     return;
   }
-  const query::Description description = WithoutTaskAttributes(target);
-  if (*region && CountByVolume(description, (*region)->x, (*region)->y, (*region)->z,
-                               2 * (*region)->half_width_m, sink)) {
+  const query::Description description = kb::WithoutTaskAttributes(*task.target);
+  // Planned like every query: a product of known size in a facing is counted by volume by the
+  // expert the knowledge base names; anything else from what a detect of the target finds.
+  query::Query count;
+  count.body = task;
+  auto plan = context_.planner->PlanQuery(count, *context_.continuous);
+  if (!plan.ok()) {
+    sink.Finish(plan.status());
+    return;
+  }
+  if (!plan->counting_expert.empty()) {
+    CountByVolume(*plan, sink);
     return;
   }
   query::Query detect;
@@ -244,8 +215,9 @@ void PerceptionHandler::Count(const query::Description& target, AnswerSink& sink
     if (*region) {
       if (!c.X_WO) continue;
       const Eigen::Vector3d p = c.X_WO->translation();
-      if (std::abs(p.x() - (*region)->x) > (*region)->half_width_m ||
-          std::abs(p.y() - (*region)->y) > (*region)->half_width_m) {
+      const double half_width_m = (*region)->width_m / 2;
+      if (std::abs(p.x() - (*region)->x) > half_width_m ||
+          std::abs(p.y() - (*region)->y) > half_width_m) {
         continue;
       }
     }
@@ -268,7 +240,7 @@ void PerceptionHandler::Track(const IncomingQuery& incoming, const query::Descri
   }
   const std::shared_ptr<RunningTask> task = *registered;
   std::optional<std::string> id = TargetId(target);
-  const query::Description description = WithoutTaskAttributes(target);
+  const query::Description description = kb::WithoutTaskAttributes(target);
   uint64_t seen = 0;
   int updates = 0;
   Status end = Status(StatusCode::kOk, "stopped by (command stop)");

@@ -57,7 +57,8 @@ struct FoundObjects {
 /// - count: the objects a detect of the target finds (within a region when the target has
 ///   (pose x y z) and (width w)), then a final answer "N counted". A product whose size the
 ///   knowledge base gives, in a region (a facing: pose of its front on the floor, its width), is
-///   counted by volume on the latest frame instead, hidden products included.
+///   counted by volume instead: the planner's count pipeline (the counting expert the knowledge
+///   base names, FacingCount, and what it reads) on the latest frame, hidden products included.
 /// - track: after every frame, the pose of one object (given by (id #uid), else the best match of
 ///   the target when it is first seen) until (command stop), the client goes away or the daemon
 ///   stops. A task holds a query worker while it runs (TaskRegistry has the limits).
@@ -76,12 +77,10 @@ class PerceptionHandler final : public QueryHandler {
  private:
   void Detect(const query::Query& query, const query::Description& description, AnswerSink& sink);
   void Inspect(const query::InspectQuery& inspect, AnswerSink& sink);
-  void Count(const query::Description& target, AnswerSink& sink);
-  /// A count of a product whose size the knowledge base knows, in a facing: by volume
-  /// (FacingCount, products hidden behind the first counted). False when the target names no
-  /// such product (the caller counts believed objects instead).
-  bool CountByVolume(const query::Description& description, double x, double y, double z,
-                     double width_m, AnswerSink& sink);
+  void Count(const query::TaskQuery& task, AnswerSink& sink);
+  /// A count the planner made by volume (a product of known size in a facing): its pipeline on
+  /// the latest frame; every hypothesis of its counting expert is one product, hidden ones too.
+  void CountByVolume(const kb::Plan& plan, AnswerSink& sink);
   void Track(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Scan(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Task(const IncomingQuery& incoming, const query::TaskQuery& task, AnswerSink& sink);

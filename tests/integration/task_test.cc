@@ -260,10 +260,12 @@ TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
 
 // The paper's supermarket scenario on the built-in shelf, rendered with a seed never used while
 // building the shelf experts: scan for shelf floors (the scanning pipeline, fused over the
-// frames), then count products in facings by volume against the scene's rows, hidden ones too.
-// DISABLED_ until it has run once: written at the end of a session whose build did not finish in
-// time (the experts it drives pass in tests/annotators/experts/shelf_test.cc).
-TEST(TaskTest, DISABLED_SupermarketScanForShelfFloorsThenCountProductsInFacings) {
+// frames by the belief state), then count products in facings by volume against the scene's
+// rows, hidden ones too. Each count is planned through the knowledge base: the product's size
+// (sk:productDepth) and the expert that counts it (FacingCount, sk:servesAttribute "count"), and
+// only the preprocessing FacingCount reads. Waits are on conditions (answers arriving), with
+// generous bounds.
+TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
   const int domain = TestDomain();
   ChildProcess daemon({BinaryPath("sherlockd"), "--config",
                        WriteConfig("source: {type: scene, scene: supermarket-shelf, seed: 9201, "
@@ -315,11 +317,17 @@ TEST(TaskTest, DISABLED_SupermarketScanForShelfFloorsThenCountProductsInFacings)
     ASSERT_TRUE(counted.ok()) << query << ": " << counted.status_message;
     EXPECT_EQ(static_cast<int>(counted.objects.size()), rows)
         << id << ": " << counted.status_message;
-    EXPECT_EQ(counted.status_message.rfind(std::to_string(rows) + " counted in the facing by "
-                                                                  "volume (FacingCount: the first ",
-                                           0),
-              0u)
+    EXPECT_EQ(counted.status_message,
+              std::to_string(rows) +
+                  " counted in the facing by volume (FacingCount, planned: DepthToCloud, "
+                  "OrganizedNormals, FacingCount)")
         << id << ": " << counted.status_message;
+    for (const auto& product : counted.objects) {  // in its row, one behind the other
+      EXPECT_EQ(product.class_name, article.at(front->class_name)) << id;
+      ASSERT_TRUE(product.pose_world.has_value()) << id;
+      EXPECT_NEAR(product.pose_world->x, p.x(), 0.02) << id;
+      EXPECT_GT(product.pose_world->y, 0.1) << id;
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 8);
@@ -335,6 +343,16 @@ TEST(TaskTest, DISABLED_SupermarketScanForShelfFloorsThenCountProductsInFacings)
             0)
       << out;
   EXPECT_NE(out.find("counted in the facing by volume"), std::string::npos) << out;
+  // A facing the camera does not see is refused naming it, not counted as empty.
+  const client::QueryResult away =
+      c->Count("(an object (type 'AN1003') (pose (3.0 0.1 0.9)) (width 7 cm))", 10s);
+  EXPECT_EQ(away.status_code, static_cast<int>(StatusCode::kNotFound)) << away.status_message;
+  EXPECT_EQ(away.status_message.rfind("FacingCount: the facing at (3.000 0.100 0.900) is not in "
+                                      "view (the shelf front seen spans ",
+                                      0),
+            0u)
+      << away.status_message;
+  EXPECT_TRUE(away.objects.empty());
 }
 
 }  // namespace

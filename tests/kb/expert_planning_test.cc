@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "annotators/register.h"
+#include "engine/pipeline/pipeline.h"
 #include "engine/query/parser.h"
 #include "kb/planning/planner.h"
 #include "tests/integration/daemon_process.h"
@@ -170,6 +171,48 @@ TEST(ExpertPlanning, ShelfScansPlanOnlyTheShelfExperts) {
   EXPECT_EQ(planned, written);
 }
 
+// A count of a product of known size in a facing is planned by volume: the expert the knowledge
+// base names for counting products (FacingCount), told the facing and the product's size, after
+// only the continuous steps that make what it reads. Counts of anything else stay counts of
+// believed objects (a detect's plan).
+TEST(ExpertPlanning, CountOfAProductInAFacingPlansOnlyFacingCount) {
+  auto plan = PlanFor("(count (an object (type 'AN1003') (pose (0.25 0.1 0.9)) (width 7 cm)))");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(plan->AnnotatorNames(), (Names{"DepthToCloud", "OrganizedNormals", "FacingCount"}));
+  EXPECT_EQ(plan->counting_expert, "FacingCount");
+  const PipelineSpec spec = plan->ToPipelineSpec("count");
+  ASSERT_EQ(spec.steps.size(), 3u);
+  const auto& params = spec.steps[2].params;
+  EXPECT_EQ(std::get<double>(params.at("facing_x")), 0.25);
+  EXPECT_EQ(std::get<double>(params.at("facing_y")), 0.1);
+  EXPECT_EQ(std::get<double>(params.at("facing_z")), 0.9);
+  EXPECT_NEAR(std::get<double>(params.at("width_m")), 0.07, 1e-12);
+  EXPECT_EQ(std::get<double>(params.at("product_depth_m")), 0.066);  // sk:productDepth of AN1003
+  EXPECT_EQ(std::get<double>(params.at("product_height_m")), 0.12);
+  EXPECT_EQ(std::get<std::string>(params.at("product_class")), "AN1003");
+  EXPECT_THAT(plan->steps[2].reason,
+              HasSubstr("count of AN1003 in the facing at (0.250 0.100 0.900), 7.0 cm wide"));
+  auto built = Pipeline::Build(BuiltinRegistry(), spec);
+  EXPECT_TRUE(built.ok()) << built.status();
+
+  // No region, or a class without a product size: a count of believed objects, no FacingCount.
+  for (const char* text : {"(count (an object (type 'AN1003')))",
+                           "(count (an object (type 'Cup') (pose (0.2 0.1 0.9)) (width 7 cm)))",
+                           "(count (an object (color red) (pose (0.2 0.1 0.9)) (width 7 cm)))"}) {
+    auto other = PlanFor(text);
+    ASSERT_TRUE(other.ok()) << text << ": " << other.status();
+    EXPECT_THAT(other->AnnotatorNames(), Not(Contains("FacingCount"))) << text;
+    EXPECT_EQ(other->counting_expert, "") << text;
+  }
+  auto half = PlanFor("(count (an object (type 'AN1003') (width 7 cm)))");
+  ASSERT_FALSE(half.ok());
+  EXPECT_EQ(half.status().message(), "count: a region needs both (pose (x y z)) and (width w)");
+  auto flat = PlanFor("(count (an object (type 'AN1003') (pose (0.2 0.1)) (width 7 cm)))");
+  ASSERT_FALSE(flat.ok());
+  EXPECT_EQ(flat.status().message(),
+            "count: (pose ...) must be a list of numbers, (pose (x y z)) in metres");
+}
+
 TEST(ExpertPlanning, GlassesByType) {
   auto plan = PlanFor("(detect (an object (type 'Glass')))");
   ASSERT_TRUE(plan.ok()) << plan.status();
@@ -221,6 +264,8 @@ TEST(ExpertPlanning, SherlockPlanShowsOnlyTheExpertsNeeded) {
        {"SacModelFitter", "ContainerOpening"}},
       {{"(detect (an object (type 'Handle')))"}, {"HandleDetector"}},
       {{"(detect (an object (type 'Glass')))"}, {"TransparentObjects"}},
+      {{"(count (an object (type 'AN1003') (pose (0.2 0.1 0.9)) (width 7 cm)))"}, {"FacingCount"}},
+      {{"(count (an object (color red)))"}, {}},
   };
   for (const Case& c : cases) {
     std::vector<std::string> argv = {testing::BinaryPath("sherlock"), "plan"};
