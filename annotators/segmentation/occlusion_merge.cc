@@ -60,15 +60,40 @@ Eigen::Vector2f Chroma(const Eigen::Vector3f& rgb) {
 
 // Recomputes centroid and row extents after a merge, keeping the support-relative figures.
 void RefreshPixelStats(const OrganizedCloud& cloud, ClusterPart& part) {
-  const ClusterPart saved = part;
+  const float top = part.top_height_m, bottom = part.bottom_height_m;
+  const Eigen::Vector2f footprint = part.footprint_uv_m;
+  const float radius = part.footprint_radius_m;
+  const Eigen::Vector3f mean_rgb = part.mean_rgb;
+  const int support = part.support;
   ComputePartStats(cloud, nullptr, {}, part);
-  part.top_height_m = saved.top_height_m;
-  part.bottom_height_m = saved.bottom_height_m;
-  part.footprint_uv_m = saved.footprint_uv_m;
-  part.footprint_radius_m = saved.footprint_radius_m;
-  part.mean_rgb = saved.mean_rgb;
-  part.support = saved.support;
+  part.top_height_m = top;
+  part.bottom_height_m = bottom;
+  part.footprint_uv_m = footprint;
+  part.footprint_radius_m = radius;
+  part.mean_rgb = mean_rgb;
+  part.support = support;
 }
+
+// Parts whose pixel stats (centroid, row extents) are stale after a merge. A merge step that does
+// not read those stats refreshes each grown part once at its end (or just before the part itself is
+// absorbed), which leaves every part as refreshing after each merge would: the stats are a
+// function of the pixel list alone.
+class StaleStats {
+ public:
+  explicit StaleStats(size_t parts) : stale_(parts, 0) {}
+  void Mark(size_t p) { stale_[p] = 1; }
+  void RefreshIfStale(const OrganizedCloud& cloud, std::vector<ClusterPart>& parts, size_t p) {
+    if (!stale_[p]) return;
+    RefreshPixelStats(cloud, parts[p]);
+    stale_[p] = 0;
+  }
+  void RefreshAll(const OrganizedCloud& cloud, std::vector<ClusterPart>& parts) {
+    for (size_t p = 0; p < parts.size(); ++p) RefreshIfStale(cloud, parts, p);
+  }
+
+ private:
+  std::vector<char> stale_;
+};
 
 }  // namespace
 
@@ -78,10 +103,13 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
   float top = -1e9f, bottom = 1e9f;
   Eigen::Vector2d uv_sum = Eigen::Vector2d::Zero();
   double uv_sq = 0.0;
+  // Rows grow with the index, so the extreme rows are those of the extreme indices: one division
+  // each instead of two per pixel.
   int row_min = cloud.height, row_max = -1;
-  for (int32_t i : part.pixels) {
-    row_min = std::min(row_min, i / cloud.width);
-    row_max = std::max(row_max, i / cloud.width);
+  if (!part.pixels.empty()) {
+    const auto [lowest, highest] = std::minmax_element(part.pixels.begin(), part.pixels.end());
+    row_min = *lowest / cloud.width;
+    row_max = *highest / cloud.width;
   }
   part.row_min = row_min;
   part.row_max = row_max;
@@ -90,6 +118,10 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
   const SupportPlane* plane = part.support >= 0 && part.support < static_cast<int>(planes.size())
                                   ? &planes[part.support]
                                   : nullptr;
+  // The row of the previous pixel is kept: pixels come in runs along rows, so a division is only
+  // needed when a pixel leaves the row of the one before it.
+  int32_t row_start = 0, row = 0;
+  bool row_known = false;
   for (int32_t i : part.pixels) {
     const Eigen::Vector3f& p = cloud.points_C[i];
     sum += p.cast<double>();
@@ -105,7 +137,12 @@ void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
       const Rgb8& c = (*rgb)[i];
       colour += Eigen::Vector3d(c.r, c.g, c.b);
     }
-    const int x = i % cloud.width, r = i / cloud.width - row_min;
+    if (!row_known || i < row_start || i - row_start >= cloud.width) {
+      row = i / cloud.width;
+      row_start = row * cloud.width;
+      row_known = true;
+    }
+    const int x = i - row_start, r = row - row_min;
     if (part.min_x[r] < 0 || x < part.min_x[r]) part.min_x[r] = x;
     part.max_x[r] = std::max(part.max_x[r], x);
   }
@@ -169,18 +206,23 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
   constexpr int kMinSharedBoundary = 12;
   const int w = cloud.width, h = cloud.height;
   std::map<std::pair<int, int>, int> shared;
-  auto touch = [&](size_t a, size_t b) {
-    const int pa = part_of_pixel[a], pb = part_of_pixel[b];
-    if (pa < 0 || pb < 0 || pa == pb) return;
+  // Each pixel of a part against its right and lower neighbours (the last row and column are left
+  // out); most pixels belong to no part and are passed over at the first test.
+  auto touch = [&](int pa, size_t a, size_t b) {
+    const int pb = part_of_pixel[b];
+    if (pb < 0 || pa == pb) return;
     const float z = cloud.points_C[a].z();
     if (std::abs(z - cloud.points_C[b].z()) > std::max(0.004f, depth_jump_1m_m * z * z)) return;
     ++shared[{std::min(pa, pb), std::max(pa, pb)}];
   };
   for (int y = 0; y + 1 < h; ++y) {
+    const size_t row = static_cast<size_t>(y) * w;
+    const int32_t* row_part = part_of_pixel.data() + row;
     for (int x = 0; x + 1 < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      touch(i, i + 1);
-      touch(i, i + w);
+      const int pa = row_part[x];
+      if (pa < 0) continue;
+      touch(pa, row + x, row + x + 1);
+      touch(pa, row + x, row + x + w);
     }
   }
   UnionFind groups(static_cast<int>(parts.size()));
@@ -193,6 +235,7 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     const bool same_colour = (Chroma(a.mean_rgb) - Chroma(b.mean_rgb)).norm() < kChromaAgreement;
     if (fragment || same_colour) groups.Join(pair.first, pair.second);
   }
+  std::vector<char> grown(parts.size(), 0);
   for (size_t p = 0; p < parts.size(); ++p) {
     const int root = groups.Find(static_cast<int>(p));
     if (root == static_cast<int>(p)) continue;
@@ -202,20 +245,21 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     const float ws = static_cast<float>(source.pixels.size());
     target.mean_rgb = (wt * target.mean_rgb + ws * source.mean_rgb) / std::max(1.f, wt + ws);
     target.top_height_m = std::max(target.top_height_m, source.top_height_m);
+    grown[root] = 1;
     for (int32_t i : source.pixels) part_of_pixel[i] = root;
     target.pixels.insert(target.pixels.end(), source.pixels.begin(), source.pixels.end());
     source.pixels.clear();
     source.row_max = -1;
   }
+  // Parts that took in no other keep the stats they came with (the same as a refresh would give).
   for (size_t p = 0; p < parts.size(); ++p) {
-    if (groups.Find(static_cast<int>(p)) != static_cast<int>(p) || parts[p].pixels.empty())
-      continue;
-    RefreshPixelStats(cloud, parts[p]);
+    if (grown[p] && !parts[p].pixels.empty()) RefreshPixelStats(cloud, parts[p]);
   }
 }
 
 void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts) {
+  StaleStats stale(parts.size());
   for (size_t a = 0; a < parts.size(); ++a) {
     for (size_t b = a + 1; b < parts.size(); ++b) {
       ClusterPart& pa = parts[a];
@@ -230,8 +274,10 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
       if (std::abs(pa.top_height_m - pb.top_height_m) > kRimAgreement_m) continue;
       const float radii = pa.footprint_radius_m + pb.footprint_radius_m;
       if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radii) continue;
-      ClusterPart& keep = pa.pixels.size() >= pb.pixels.size() ? pa : pb;
-      ClusterPart& drop = pa.pixels.size() >= pb.pixels.size() ? pb : pa;
+      const bool keep_a = pa.pixels.size() >= pb.pixels.size();
+      ClusterPart& keep = keep_a ? pa : pb;
+      ClusterPart& drop = keep_a ? pb : pa;
+      stale.RefreshIfStale(cloud, parts, keep_a ? b : a);
       const float wk = static_cast<float>(keep.pixels.size());
       const float wd = static_cast<float>(drop.pixels.size());
       keep.mean_rgb = (wk * keep.mean_rgb + wd * drop.mean_rgb) / (wk + wd);
@@ -241,9 +287,10 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
       keep.pixels.insert(keep.pixels.end(), drop.pixels.begin(), drop.pixels.end());
       drop.pixels.clear();
       drop.row_max = -1;
-      RefreshPixelStats(cloud, keep);
+      stale.Mark(keep_a ? a : b);
     }
   }
+  stale.RefreshAll(cloud, parts);
 }
 
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
@@ -255,6 +302,7 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return parts[a].pixels.size() < parts[b].pixels.size();
   });
+  StaleStats stale(parts.size());
   for (size_t f : order) {
     ClusterPart& fragment = parts[f];
     if (fragment.pixels.empty() || fragment.pixels.size() >= fragment_points) continue;
@@ -281,14 +329,16 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       }
     }
     if (best < 0) continue;
+    stale.RefreshIfStale(cloud, parts, f);
     ClusterPart& big = parts[best];
     big.pixels.insert(big.pixels.end(), fragment.pixels.begin(), fragment.pixels.end());
     big.top_height_m = std::max(big.top_height_m, fragment.top_height_m);
     big.bottom_height_m = std::min(big.bottom_height_m, fragment.bottom_height_m);
     fragment.pixels.clear();
     fragment.row_max = -1;
-    RefreshPixelStats(cloud, big);
+    stale.Mark(static_cast<size_t>(best));
   }
+  stale.RefreshAll(cloud, parts);
 }
 
 }  // namespace sherlock

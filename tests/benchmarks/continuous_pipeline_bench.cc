@@ -8,11 +8,15 @@
 //   SHERLOCK_BENCH_ITERATIONS=5 valgrind --tool=callgrind continuous_pipeline_bench
 //     (that many frames and iterations of each pipeline instead of a minimum time: instruction
 //     counts per annotator that do not depend on the machine's load)
+//   SHERLOCK_BENCH_DIGEST=1 continuous_pipeline_bench
+//     (no timing: runs each frame once and prints a digest of its support planes and hypotheses,
+//     so that a speed change can be shown to leave the segmentation bit-identical)
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -21,6 +25,8 @@
 #include <vector>
 
 #include "annotators/register.h"
+#include "engine/cas/annotations.h"
+#include "engine/cas/views.h"
 #include "engine/pipeline/executor.h"
 #include "engine/sources/pcd_file.h"
 #include "tests/benchmarks/textbook_pcl_pipeline.h"
@@ -85,6 +91,71 @@ void BM_TextbookPclPipeline(benchmark::State& state) {
   state.counters["clusters/frame"] = static_cast<double>(clusters) / static_cast<double>(next);
 }
 
+// FNV-1a over the bytes of trivially copyable values.
+class Digest {
+ public:
+  template <typename T>
+  void Add(const T& value) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+    for (size_t i = 0; i < sizeof(T); ++i) hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
+  }
+  template <typename T>
+  void AddAll(const std::vector<T>& values) {
+    Add(values.size());
+    for (const T& v : values) Add(v);
+  }
+  uint64_t value() const { return hash_; }
+
+ private:
+  uint64_t hash_ = 14695981039346656037ull;
+};
+
+// The normals, every support plane (normal, offset, hull, inliers) and every hypothesis (pixels,
+// centroid) of each frame, hashed; prints one line per frame and the digest of all.
+int PrintDigests() {
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  if (!spec.ok()) return std::fprintf(stderr, "%s\n", spec.status().ToString().c_str()), 1;
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.status().ToString().c_str()), 1;
+  Executor executor;
+  Digest all;
+  for (size_t f = 0; f < Frames().size(); ++f) {
+    Cas cas(Frames()[f]);
+    const FrameReport report = executor.Run(*pipeline, cas, ExecutionOptions{});
+    if (!report.ok()) {
+      return std::fprintf(stderr, "frame %zu: %s\n", f, report.FirstError().ToString().c_str()), 1;
+    }
+    Digest frame;
+    frame.AddAll(cas.View<NormalMap>(kNormalsView)->normals_C);
+    const auto planes = cas.View<SupportPlanes>(kPlanesView);
+    size_t inliers = 0;
+    for (const SupportPlane& plane : planes->planes) {
+      frame.Add(plane.normal_C);
+      frame.Add(plane.offset_m);
+      frame.AddAll(plane.hull_uv_m);
+      frame.AddAll(plane.inlier_pixels);
+      inliers += plane.inlier_pixels.size();
+    }
+    size_t pixels = 0;
+    for (const Hypothesis& hyp : cas.hypotheses()) {
+      frame.AddAll(hyp.pixels());
+      pixels += hyp.pixels().size();
+      if (const Cluster* cluster = hyp.Get<Cluster>()) {
+        frame.Add(cluster->centroid_C);
+        frame.Add(cluster->support_index);
+      }
+    }
+    std::printf("frame %2zu: %zu planes (%zu inliers), %zu hypotheses (%zu px), digest %016llx\n",
+                f, planes->planes.size(), inliers, cas.hypotheses().size(), pixels,
+                static_cast<unsigned long long>(frame.value()));
+    all.Add(frame.value());
+  }
+  std::printf("digest of all %zu frames: %016llx\n", Frames().size(),
+              static_cast<unsigned long long>(all.value()));
+  return 0;
+}
+
 // SHERLOCK_BENCH_ITERATIONS, or 0 when unset: run for a minimum time.
 int FixedIterations() {
   const char* v = std::getenv("SHERLOCK_BENCH_ITERATIONS");
@@ -115,6 +186,7 @@ int main(int argc, char** argv) {
     }
     Frames().push_back(std::make_shared<const Frame>(std::move(frame).value()));
   }
+  if (std::getenv("SHERLOCK_BENCH_DIGEST") != nullptr) return PrintDigests();
   Register("BM_ContinuousPipeline", BM_ContinuousPipeline);
   Register("BM_TextbookPclPipeline", BM_TextbookPclPipeline);
   benchmark::Initialize(&argc, argv);
