@@ -15,6 +15,7 @@
 #include "annotators/experts/handle_detector.h"
 #include "annotators/experts/model_alignment.h"
 #include "annotators/experts/orb_keypoints.h"
+#include "annotators/experts/sift_keypoints.h"
 #include "annotators/experts/sac_model_fitter.h"
 #include "annotators/experts/shelf_floors.h"
 #include "annotators/experts/shelf_label_strips.h"
@@ -61,6 +62,7 @@ void RegisterBuiltinAnnotators(Registry& registry) {
   registry.Register<CupHandleAnnotator>();
   registry.Register<VfhDescriptorAnnotator>();
   registry.Register<OrbKeypointsAnnotator>();
+  registry.Register<SiftKeypointsAnnotator>();
   registry.Register<ClassifierAnnotator>();
   registry.Register<ModelAlignmentAnnotator>();
 }

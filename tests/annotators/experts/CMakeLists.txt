@@ -5,7 +5,10 @@ sherlock_test(experts_test SOURCES expert_scene.cc model_fitter_test.cc handle_d
               LIBS sherlock::annotators)
 # Descriptors, classifiers (trained on the fly on training seeds, scored on held-out ones) and
 # model alignment by ICP.
-sherlock_test(descriptors_test SOURCES expert_scene.cc descriptors_test.cc LIBS sherlock::annotators)
+# The SIFT test warps a real frame with OpenCV (rotation and scale).
+sherlock_test(descriptors_test SOURCES expert_scene.cc descriptors_test.cc
+              LIBS sherlock::annotators opencv_core opencv_imgproc)
+target_include_directories(descriptors_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 sherlock_test(classifier_test SOURCES expert_scene.cc classifier_test.cc
               LIBS sherlock::annotators sherlock::belief)
 sherlock_test(model_alignment_test SOURCES expert_scene.cc model_alignment_test.cc

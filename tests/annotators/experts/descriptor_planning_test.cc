@@ -1,7 +1,7 @@
 // The planner adds the descriptor, classifier and model-alignment experts only when a query
 // needs them (their capability classes in kb/ontologies/expert_knowledge.ttl): :class plans the
-// Classifier with the VFH it reads, :vfh and :keypoints their descriptors, :pose of an artifact
-// the ICP alignment; detect queries the continuous pipeline answers plan none of them.
+// Classifier with the VFH it reads, :vfh, :keypoints (ORB) and :sift their descriptors, :pose of an
+// artifact the ICP alignment; detect queries the continuous pipeline answers plan none of them.
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,8 @@ namespace sherlock::kb {
 namespace {
 
 using Names = std::vector<std::string>;
-const Names kExperts = {"VfhDescriptor", "OrbKeypoints", "Classifier", "ModelAlignment"};
+const Names kExperts = {"VfhDescriptor", "OrbKeypoints", "SiftKeypoints", "Classifier",
+                        "ModelAlignment"};
 
 const KnowledgeBase& Kb() {
   static const KnowledgeBase* kb = [] {
@@ -62,6 +63,13 @@ TEST(DescriptorPlanning, DescriptorsWhenAskedFor) {
   auto orb = ExpertsFor("(inspect #o-1 :keypoints)", "Cup");
   ASSERT_TRUE(orb.ok()) << orb.status();
   EXPECT_EQ(*orb, Names{"OrbKeypoints"});
+  // SIFT (dearer) only when asked for by name; both when both are.
+  auto sift = ExpertsFor("(inspect #o-1 :sift)", "Cup");
+  ASSERT_TRUE(sift.ok()) << sift.status();
+  EXPECT_EQ(*sift, Names{"SiftKeypoints"});
+  auto both = ExpertsFor("(inspect #o-1 :keypoints :sift)", "Cup");
+  ASSERT_TRUE(both.ok()) << both.status();
+  EXPECT_EQ(*both, (Names{"OrbKeypoints", "SiftKeypoints"}));
 }
 
 TEST(DescriptorPlanning, PoseOfAnArtifactPlansTheModelAlignment) {

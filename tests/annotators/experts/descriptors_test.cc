@@ -1,6 +1,6 @@
 // The descriptor experts: VfhDescriptor (PCL VFH) on the true regions of built-in scene objects
-// at render seeds never used while building it, and OrbKeypoints (OpenCV ORB) on the real mOSD
-// scenes' textured objects.
+// at render seeds never used while building it, and OrbKeypoints (OpenCV ORB, a shifted view)
+// and SiftKeypoints (OpenCV SIFT, a rotated and scaled view) on the real mOSD scenes' objects.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "engine/cas/annotations.h"
 #include "engine/sources/pcd_file.h"
@@ -137,6 +139,102 @@ TEST(OrbKeypoints, RealObjectsKeepTheirKeypointsInAShiftedImage) {
               found_again);
   EXPECT_GE(total, 50);
   EXPECT_GE(found_again, total * 7 / 10);
+}
+
+// Stronger than the ORB test: a real frame and a view of it turned 30 degrees about the image
+// centre and shrunk to 0.8 (bilinear), each labelled object a hypothesis in both. A SIFT keypoint
+// is found again when its nearest descriptor (L2) among the object's keypoints in the other view
+// passes Lowe's ratio test (0.8) and lies within 3 px of where the warp puts it, with its
+// orientation turned by the warp's 30 degrees (within 20).
+TEST(SiftKeypoints, RealObjectsKeepTheirKeypointsInARotatedScaledView) {
+  const std::string path = std::string(SHERLOCK_DATA_DIR) + "/mosd-learn/learn3.pcd";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "the real mOSD data is missing: " << path;
+  auto loaded = LoadPcdFrame(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  const Frame& original = *loaded;
+  const int w = original.rgb.width(), h = original.rgb.height();
+  constexpr double kAngle_deg = 30.0, kScale = 0.8;
+  // p' = A p: rotation by kAngle_deg (counter-clockwise on screen) and scale about the centre.
+  const cv::Mat A = cv::getRotationMatrix2D(cv::Point2f(w / 2.f, h / 2.f), kAngle_deg, kScale);
+  cv::Mat A_inv;
+  cv::invertAffineTransform(A, A_inv);
+  const auto apply = [](const cv::Mat& m, float x, float y) {
+    return Eigen::Vector2f(
+        static_cast<float>(m.at<double>(0, 0) * x + m.at<double>(0, 1) * y + m.at<double>(0, 2)),
+        static_cast<float>(m.at<double>(1, 0) * x + m.at<double>(1, 1) * y + m.at<double>(1, 2)));
+  };
+  cv::Mat src(h, w, CV_8UC3, const_cast<Rgb8*>(original.rgb.data()));
+  Frame turned = original;
+  cv::Mat dst(h, w, CV_8UC3, turned.rgb.data());
+  cv::warpAffine(src, dst, A, dst.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  // The objects' pixels in each view: the labels, mapped back through the warp in the turned one.
+  auto make = [&](const Frame& frame, bool warped) {
+    auto cas = std::make_unique<Cas>(std::make_shared<const Frame>(frame));
+    std::map<uint16_t, std::vector<int32_t>> objects;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        Eigen::Vector2f q(static_cast<float>(x), static_cast<float>(y));
+        if (warped) q = apply(A_inv, q.x(), q.y());
+        const int qx = static_cast<int>(std::lround(q.x())),
+                  qy = static_cast<int>(std::lround(q.y()));
+        if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+        const uint16_t l = original.ground_truth->labels.at(qx, qy);
+        if (l >= 20) objects[l / 10].push_back(y * w + x);
+      }
+    }
+    for (auto& [label, pixels] : objects) cas->AddHypothesis(std::move(pixels));
+    testing::RunAnnotator(*cas, "SiftKeypoints");
+    return cas;
+  };
+  auto a = make(original, false);
+  auto b = make(turned, true);
+  ASSERT_EQ(a->hypotheses().size(), b->hypotheses().size());
+  ASSERT_GE(a->hypotheses().size(), 2u);
+  const auto distance = [](const Keypoints& ka, size_t k, const Keypoints& kb, size_t m) {
+    double d = 0;
+    for (int j = 0; j < 128; ++j) {
+      const double e =
+          static_cast<double>(ka.descriptors[k * 128 + j]) - kb.descriptors[m * 128 + j];
+      d += e * e;
+    }
+    return std::sqrt(d);
+  };
+  int total = 0, found_again = 0;
+  for (size_t i = 0; i < a->hypotheses().size(); ++i) {
+    const Keypoints* ka = a->hypotheses()[i].Get<Keypoints>();
+    const Keypoints* kb = b->hypotheses()[i].Get<Keypoints>();
+    ASSERT_NE(ka, nullptr);
+    ASSERT_NE(kb, nullptr);
+    EXPECT_EQ(ka->source, "SiftKeypoints");
+    EXPECT_EQ(ka->descriptor_bytes, 128);
+    ASSERT_EQ(ka->descriptors.size(), ka->points_px.size() * 128);
+    ASSERT_EQ(kb->descriptors.size(), kb->points_px.size() * 128);
+    if (kb->points_px.size() < 2) continue;
+    for (size_t k = 0; k < ka->points_px.size(); ++k) {
+      ++total;
+      size_t best = 0;
+      double d1 = 1e18, d2 = 1e18;
+      for (size_t m = 0; m < kb->points_px.size(); ++m) {
+        const double d = distance(*ka, k, *kb, m);
+        if (d < d1) {
+          d2 = d1, d1 = d, best = m;
+        } else if (d < d2) {
+          d2 = d;
+        }
+      }
+      if (!(d1 < 0.8 * d2)) continue;
+      const Eigen::Vector2f where = apply(A, ka->points_px[k].x(), ka->points_px[k].y());
+      if ((kb->points_px[best] - where).norm() > 3.0f) continue;
+      // OpenCV's angles grow clockwise on screen (y down); the warp turns counter-clockwise.
+      const double turn =
+          std::remainder(ka->angles_deg[k] - kb->angles_deg[best] - kAngle_deg, 360.0);
+      if (std::abs(turn) <= 20.0) ++found_again;
+    }
+  }
+  std::printf("SIFT on mOSD learn3 turned %.0f deg and scaled %.1f: %d keypoints, %d found again\n",
+              kAngle_deg, kScale, total, found_again);
+  EXPECT_GE(total, 50);
+  EXPECT_GE(found_again, total * 55 / 100);  // 161 of 234 (69%) when written
 }
 
 }  // namespace
