@@ -36,7 +36,7 @@ const AnnotatorDescriptor& SiftKeypointsAnnotator::Descriptor() {
                       "SIFT's contrast threshold: weaker extrema are dropped"},
                      {"min_pixels", ParameterType::kInt, int64_t{100},
                       "smallest hypothesis described, in pixels"}},
-      .cost_ms = 8.0,  // experts_bench: a few ms CPU per hypothesis, several times ORB's
+      .cost_ms = 120.0,  // experts_bench: ~25 ms CPU per hypothesis (40x ORB), 5 on breakfast
   };
   return d;
 }

@@ -119,6 +119,7 @@ BENCHMARK_CAPTURE(BM_Expert, TransparentObjects, "TransparentObjects", true)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Expert, VfhDescriptor, "VfhDescriptor", false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Expert, OrbKeypoints, "OrbKeypoints", false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Expert, SiftKeypoints, "SiftKeypoints", false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Classifier)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Expert, ModelAlignment, "ModelAlignment", false)
     ->Unit(benchmark::kMicrosecond);
