@@ -12,10 +12,14 @@
 namespace sherlock {
 namespace {
 
+constexpr float kSameSurfaceCos = 0.8f;  // normals within ~37 degrees: one wall or panel
+constexpr float kLevelCos = 0.7f;        // a normal this close to up is a level surface
+
 // The convex hull of a support rasterised in its plane coordinates, for a cheap inside test.
 class HullRaster {
  public:
-  static constexpr float kCell = 0.01f;  // metres
+  static constexpr float kCell = 0.01f;    // metres
+  static constexpr float kMargin = 0.05f;  // metres around the hull
 
   explicit HullRaster(const SupportPlane& plane) {
     if (plane.hull_uv_m.size() < 3) return;
@@ -27,8 +31,10 @@ class HullRaster {
       u1 = std::max(u1, q.x());
       v1 = std::max(v1, q.y());
     }
-    cols_ = static_cast<int>((u1 - u0_) / kCell) + 2;
-    rows_ = static_cast<int>((v1 - v0_) / kCell) + 2;
+    u0_ -= kMargin;
+    v0_ -= kMargin;
+    cols_ = static_cast<int>((u1 - u0_ + kMargin) / kCell) + 2;
+    rows_ = static_cast<int>((v1 - v0_ + kMargin) / kCell) + 2;
     mask_ = cv::Mat::zeros(rows_, cols_, CV_8U);
     std::vector<cv::Point> poly;
     for (const auto& q : plane.hull_uv_m) {
@@ -36,6 +42,12 @@ class HullRaster {
                         static_cast<int>(std::lround((q.y() - v0_) / kCell)));
     }
     cv::fillConvexPoly(mask_, poly, cv::Scalar(1));
+    // Objects standing at the far edge of what is seen of a support (boxes pushed against a
+    // shelf's back panel hide the floor behind them) reach a little beyond its hull.
+    const int margin = static_cast<int>(std::lround(kMargin / kCell));
+    cv::dilate(
+        mask_, mask_,
+        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)));
   }
   bool Inside(const Eigen::Vector2f& uv) const {
     if (mask_.empty()) return false;
@@ -267,6 +279,14 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (owner[i] >= 0) parts[owner[i]].pixels.push_back(static_cast<int32_t>(i));
   }
   auto in_part = [&](int32_t i) { return owner[i] >= 0; };
+  // A wall or panel runs on in its own plane, and it is not level; an object touching one (a box
+  // pushed against a shelf's back panel) meets it at a crease, and the level top of a product
+  // runs on into the tops of those behind it, beyond what is seen of the floor.
+  const Eigen::Vector3f up = planes->up_C;
+  auto wall_continues = [&](int32_t i, int32_t j) {
+    if (nrm[j].z() != nrm[j].z()) return true;
+    return std::abs(nrm[j].dot(up)) < kLevelCos && !(nrm[i].dot(nrm[j]) < kSameSurfaceCos);
+  };
   auto ContinuesBeyondSupport = [&](const ClusterPart& part) {
     size_t links = 0, foreign = 0;
     for (int32_t i : part.pixels) {
@@ -277,7 +297,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
         if (j < 0 || in_part(j)) continue;
         ++links;
         if (!OrganizedCloud::Valid(pts[j]) || inlier_of[j] >= 0 || support[j] == part.support ||
-            !continuous(i, j, 1.f)) {
+            !continuous(i, j, 1.f) || !wall_continues(i, j)) {
           continue;
         }
         ++foreign;

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "annotators/common/union_find.h"
+#include "annotators/segmentation/object_tops.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
 
@@ -17,6 +18,8 @@ namespace {
 
 constexpr float kDegToRad = static_cast<float>(M_PI / 180.0);
 constexpr size_t kMinSamples = 30;  // fewest samples of a candidate plane or a support region
+// Tallest object whose top may look like a support (OrganizedClusters' max_height_m default).
+constexpr float kMaxObjectHeight_m = 0.5f;
 
 struct Sample {
   int32_t pixel;
@@ -141,6 +144,102 @@ std::vector<PlaneFit> FindCandidates(const std::vector<Sample>& samples, const E
   return candidates;
 }
 
+// The hull of `points` in coordinates of the plane with normal `n`.
+std::vector<cv::Point2f> HullInPlane(const std::vector<Eigen::Vector3f>& points,
+                                     const Eigen::Vector3f& n) {
+  const Eigen::Vector3f seed =
+      std::abs(n.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f u = n.cross(seed).normalized(), v = n.cross(u);
+  std::vector<cv::Point2f> uv, hull;
+  uv.reserve(points.size());
+  for (const auto& p : points) uv.emplace_back(u.dot(p), v.dot(p));
+  cv::convexHull(uv, hull, /*clockwise=*/false);
+  return hull;
+}
+
+// Distance between two convex polygons: 0 when they overlap, else the nearest vertex-to-outline
+// distance either way.
+float HullGap(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
+  float gap = 1e9f;
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto& from = pass == 0 ? a : b;
+    const auto& to = pass == 0 ? b : a;
+    for (const auto& q : from) {
+      const double d = cv::pointPolygonTest(to, q, /*measureDist=*/true);
+      if (d >= 0.0) return 0.f;
+      gap = std::min(gap, static_cast<float>(-d));
+    }
+  }
+  return gap;
+}
+
+// Whether what the camera sees between two regions of one plane stands on it: the samples that
+// project into the hull of both regions but into neither lie above the plane (bottles on a shelf
+// floor hide it), not below it (the table seen between a cereal box's top and a shelf at the same
+// height: the plane does not go on there).
+bool GapIsOccluded(const PlaneFit& plane, const std::vector<Sample>& samples, float below_m,
+                   const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
+  const Eigen::Vector3f& n = plane.normal_C;
+  const Eigen::Vector3f seed =
+      std::abs(n.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f u = n.cross(seed).normalized(), v = n.cross(u);
+  std::vector<cv::Point2f> both(a), joint;
+  both.insert(both.end(), b.begin(), b.end());
+  cv::convexHull(both, joint, /*clockwise=*/false);
+  size_t in_gap = 0, below = 0;
+  for (const Sample& s : samples) {
+    const cv::Point2f q(u.dot(s.p_C), v.dot(s.p_C));
+    if (cv::pointPolygonTest(joint, q, false) < 0 || cv::pointPolygonTest(a, q, false) >= 0 ||
+        cv::pointPolygonTest(b, q, false) >= 0) {
+      continue;
+    }
+    ++in_gap;
+    if (n.dot(s.p_C) + plane.offset_m < -below_m) ++below;
+  }
+  return 10 * below <= in_gap;
+}
+
+// Regions of one candidate plane that objects standing on it cut apart (a shelf floor seen between
+// a row of bottles) are one support: regions of the same plane whose hulls come closer than
+// kFragmentGap_m are joined in `regions`. Far apart ones (the room floor either side of a shelf)
+// stay separate supports. Returns whether anything was joined.
+template <typename CellPoint>
+bool JoinNearbyFragments(const std::vector<PlaneFit>& candidates,
+                         const std::vector<Sample>& samples, float below_m,
+                         const std::vector<int8_t>& cell_label, const CellPoint& cell_point,
+                         UnionFind& regions, const std::vector<std::vector<int>>& region_cells) {
+  constexpr float kFragmentGap_m = 0.2f;
+  struct Fragment {
+    int root;
+    int8_t label;
+    std::vector<cv::Point2f> hull;
+  };
+  std::vector<Fragment> fragments;
+  for (size_t root = 0; root < region_cells.size(); ++root) {
+    const auto& cells = region_cells[root];
+    if (cells.size() < kMinSamples / 2) continue;
+    std::vector<Eigen::Vector3f> members;
+    members.reserve(cells.size());
+    for (int c : cells) members.push_back(cell_point(c));
+    const int8_t l = cell_label[root];
+    fragments.push_back({static_cast<int>(root), l, HullInPlane(members, candidates[l].normal_C)});
+  }
+  bool joined = false;
+  for (size_t a = 0; a < fragments.size(); ++a) {
+    for (size_t b = a + 1; b < fragments.size(); ++b) {
+      if (fragments[a].label != fragments[b].label) continue;
+      if (HullGap(fragments[a].hull, fragments[b].hull) >= kFragmentGap_m) continue;
+      if (!GapIsOccluded(candidates[fragments[a].label], samples, below_m, fragments[a].hull,
+                         fragments[b].hull)) {
+        continue;
+      }
+      regions.Join(fragments[a].root, fragments[b].root);
+      joined = true;
+    }
+  }
+  return joined;
+}
+
 }  // namespace
 
 const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
@@ -257,6 +356,18 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   for (int c = 0; c < gw * gh; ++c) {
     if (cell_label[c] >= 0) region_cells[regions.Find(c)].push_back(c);
   }
+  auto cell_point = [&](int c) -> const Eigen::Vector3f& {
+    const int x = std::min(w - 1, (c % gw) * step + step / 2);
+    const int y = std::min(h - 1, (c / gw) * step + step / 2);
+    return pts[static_cast<size_t>(y) * w + x];
+  };
+  if (JoinNearbyFragments(candidates, samples, 2.f * static_cast<float>(inlier_distance_m_),
+                          cell_label, cell_point, regions, region_cells)) {
+    for (auto& cells : region_cells) cells.clear();
+    for (int c = 0; c < gw * gh; ++c) {
+      if (cell_label[c] >= 0) region_cells[regions.Find(c)].push_back(c);
+    }
+  }
   std::vector<int> support_of_root(gw * gh, -1);
   std::vector<SupportPlane> planes;
   for (int root = 0; root < gw * gh; ++root) {
@@ -264,11 +375,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     if (cells.size() < kMinSamples) continue;
     std::vector<Eigen::Vector3f> members;
     members.reserve(cells.size());
-    for (int c : cells) {
-      const int x = std::min(w - 1, (c % gw) * step + step / 2);
-      const int y = std::min(h - 1, (c / gw) * step + step / 2);
-      members.push_back(pts[static_cast<size_t>(y) * w + x]);
-    }
+    for (int c : cells) members.push_back(cell_point(c));
     const PlaneFit fit = FitPlane(members, up);
     if (fit.normal_C.dot(up) < cos_tilt) continue;
     SupportPlane plane;
@@ -312,6 +419,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(y * w + x));
     }
   }
+  DropObjectTops(pts, w, up, kMaxObjectHeight_m, planes);
   std::sort(planes.begin(), planes.end(), [](const SupportPlane& a, const SupportPlane& b) {
     return a.inlier_pixels.size() > b.inlier_pixels.size();
   });
