@@ -50,7 +50,7 @@ class HullRaster {
         cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)));
   }
   bool Inside(const Eigen::Vector2f& uv) const {
-    if (mask_.empty()) return false;
+    if (cols_ == 0) return false;  // no hull (cv::Mat::empty() is not inlined: once per pixel)
     const int c = static_cast<int>((uv.x() - u0_) / kCell),
               r = static_cast<int>((uv.y() - v0_) / kCell);
     return c >= 0 && r >= 0 && c < cols_ && r < rows_ && mask_.at<uint8_t>(r, c) != 0;
