@@ -21,8 +21,12 @@ Result<std::optional<CountRegion>> CountRegionOf(const query::Description& d) {
       if (const auto* n = std::get_if<query::Number>(&v.node)) xyz.push_back(query::InBaseUnit(*n));
     }
   }
-  if (list == nullptr || xyz.size() != 3 || xyz.size() != list->items.size()) {
-    return InvalidArgument("count: (pose ...) must be a list of numbers, (pose (x y z)) in metres");
+  // The paper's form also gives the facing's orientation (x y z qx qy qz qw); the counting
+  // expert takes the facing's axes from the shelf front it sees, so only the position is read.
+  if (list == nullptr || (xyz.size() != 3 && xyz.size() != 7) || xyz.size() != list->items.size()) {
+    return InvalidArgument(
+        "count: (pose ...) must be a list of numbers, (pose (x y z)) or (pose (x y z qx qy qz "
+        "qw)) in metres");
   }
   const auto* w = std::get_if<query::Number>(&width->value.node);
   if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {

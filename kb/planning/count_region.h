@@ -18,8 +18,10 @@ struct CountRegion {
 };
 
 /// The region a count's target gives; nullopt when it gives neither (pose ...) nor (width ...).
-/// Errors (InvalidArgument): one of the two without the other, a pose that is not a list of three
-/// numbers, a width that is not a positive length.
+/// The pose may be the paper's (x y z qx qy qz qw): its orientation is not read (the counting
+/// expert takes the facing's axes from the shelf front it sees). Errors (InvalidArgument): one of
+/// the two without the other, a pose that is not a list of 3 or 7 numbers, a width that is not a
+/// positive length.
 Result<std::optional<CountRegion>> CountRegionOf(const query::Description& target);
 
 /// The target without the attributes a task reads itself ((id #uid), (pose ...), (width ...)):

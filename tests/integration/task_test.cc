@@ -331,18 +331,28 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
     ++checked;
   }
   EXPECT_EQ(checked, 8);
-  // The CLI: the same count, printed.
+  // The CLI: the same count, printed; and in the paper's own words through `sherlock query`
+  // (a pose with its orientation, the width in metres).
   const auto* can = scene->FindObject("can#6");
+  const double can_x = can->X_WO.translation().x();
   std::string out;
   char query[200];
   std::snprintf(query, sizeof query,
-                "(an object (type 'AN1003') (pose (%.3f 0.1 0.9)) (width 7 cm))",
-                can->X_WO.translation().x());
+                "(an object (type 'AN1003') (pose (%.3f 0.1 0.9)) (width 7 cm))", can_x);
   EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "count", query, "--domain", std::to_string(domain)},
                        out, 30000),
             0)
       << out;
-  EXPECT_NE(out.find("counted in the facing by volume"), std::string::npos) << out;
+  EXPECT_NE(out.find("3 objects: 3 counted in the facing by volume"), std::string::npos) << out;
+  std::snprintf(query, sizeof query,
+                "(count (object (detect (an object ((type 'AN1003') (pose (%.3f 0.1 0.9 0 0 0 1)) "
+                "(width 0.07))))))",
+                can_x);
+  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "query", query, "--domain", std::to_string(domain)},
+                       out, 30000),
+            0)
+      << out;
+  EXPECT_NE(out.find("3 counted in the facing by volume"), std::string::npos) << out;
   // A facing the camera does not see is refused naming it, not counted as empty.
   const client::QueryResult away =
       c->Count("(an object (type 'AN1003') (pose (3.0 0.1 0.9)) (width 7 cm))", 10s);

@@ -210,7 +210,17 @@ TEST(ExpertPlanning, CountOfAProductInAFacingPlansOnlyFacingCount) {
   auto flat = PlanFor("(count (an object (type 'AN1003') (pose (0.2 0.1)) (width 7 cm)))");
   ASSERT_FALSE(flat.ok());
   EXPECT_EQ(flat.status().message(),
-            "count: (pose ...) must be a list of numbers, (pose (x y z)) in metres");
+            "count: (pose ...) must be a list of numbers, (pose (x y z)) or (pose (x y z qx qy qz "
+            "qw)) in metres");
+  // The paper's form: (count (object (detect (an object ((type 'ANXXXX') (pose (x y z qx qy qz
+  // qw)) (width 0.05)))))), the width in metres.
+  auto paper = PlanFor(
+      "(count (object (detect (an object ((type 'AN1003') (pose (0.25 0.1 0.9 0 0 0 1)) "
+      "(width 0.072))))))");
+  ASSERT_TRUE(paper.ok()) << paper.status();
+  EXPECT_EQ(paper->AnnotatorNames(), (Names{"DepthToCloud", "OrganizedNormals", "FacingCount"}));
+  EXPECT_EQ(std::get<double>(paper->steps[2].params.at("width_m")), 0.072);
+  EXPECT_EQ(std::get<double>(paper->steps[2].params.at("facing_x")), 0.25);
 }
 
 TEST(ExpertPlanning, GlassesByType) {
