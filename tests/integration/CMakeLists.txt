@@ -38,3 +38,7 @@ sherlock_test(cli_help_test SOURCES daemon_process.cc cli_help_test.cc LABELS in
 get_property(server_targets DIRECTORY ${PROJECT_SOURCE_DIR}/server PROPERTY BUILDSYSTEM_TARGETS)
 list(FILTER server_targets INCLUDE REGEX "^sherlock-")
 add_dependencies(cli_help_test sherlock ${server_targets})
+# release_only: too slow to confirm objects in time under ASan (see scripts/test).
+sherlock_test(replay_world_test SOURCES daemon_process.cc test_client.cc replay_world_test.cc
+              LIBS sherlock::client sherlock::engine LABELS release_only)
+add_dependencies(replay_world_test sherlockd sherlock sherlock-record sherlock-replay)
