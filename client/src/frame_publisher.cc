@@ -4,6 +4,7 @@
 
 #include "client/dds/dds_status.h"
 #include "client/dds/entity.h"
+#include "client/dds/frame_checks.h"
 #include "client/dds/participant.h"
 #include "client/dds/topics.h"
 #include "client/dds/wire_text.h"
@@ -65,7 +66,17 @@ Expected<std::uint64_t> FramePublisher::Publish(const CameraFrame& f) {
     return Invalid("depth_mm has " + std::to_string(f.depth_mm.size()) +
                    " values; width*height is " + std::to_string(pixels));
   }
-  if (!(f.fx > 0) || !(f.fy > 0)) return Invalid("fx and fy must be positive");
+  if (const std::string problem = dds::IntrinsicsProblem(f.fx, f.fy, f.cx, f.cy);
+      !problem.empty()) {
+    return Invalid(problem);
+  }
+  if (f.camera_pose_world) {
+    const Pose& p = *f.camera_pose_world;
+    if (const std::string problem = dds::PoseProblem(p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw);
+        !problem.empty()) {
+      return Invalid(problem);
+    }
+  }
   auto w = std::make_unique<sherlock_wire_Frame>();
   w->protocol_version = sherlock_wire_kProtocolVersion;
   dds::CopyText(w->sensor_id, f.sensor_id);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "client/dds/frame_checks.h"
 #include "client/dds/wire_text.h"
 
 namespace sherlock {
@@ -33,17 +34,9 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
     return InvalidArgument(who + ": depth_mm has " + std::to_string(w.depth_mm._length) +
                            " values; width*height = " + std::to_string(pixels));
   }
-  // Bounded as well: an inf focal length or a NaN centre passes a sign test and turns every
-  // point of the cloud into NaN or inf downstream, and so does a finite but extreme one (a focal
-  // length of 1e-300 px or a centre at 1e300 px overflows the float back-projection; found by
-  // frame_sample_fuzz). Real cameras have focal lengths and centres of a few to 1e5 pixels.
-  constexpr double kMinFocalPx = 1.0, kMaxIntrinsicPx = 1e6;
-  const auto in_range = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
-  if (!in_range(w.fx, kMinFocalPx, kMaxIntrinsicPx) ||
-      !in_range(w.fy, kMinFocalPx, kMaxIntrinsicPx) ||
-      !in_range(w.cx, -kMaxIntrinsicPx, kMaxIntrinsicPx) ||
-      !in_range(w.cy, -kMaxIntrinsicPx, kMaxIntrinsicPx)) {
-    return InvalidArgument(who + ": fx and fy must be in [1, 1e6] px, cx and cy in [-1e6, 1e6] px");
+  if (const std::string problem = dds::IntrinsicsProblem(w.fx, w.fy, w.cx, w.cy);
+      !problem.empty()) {
+    return InvalidArgument(who + ": " + problem);
   }
   auto f = std::make_shared<Frame>();
   f->rgb = RgbImage(static_cast<int>(w.width), static_cast<int>(w.height));
@@ -56,13 +49,11 @@ Result<std::shared_ptr<const Frame>> FrameFromWire(const sherlock_wire_Frame& w)
   f->intrinsics = {w.fx, w.fy, w.cx, w.cy, static_cast<int>(w.width), static_cast<int>(w.height)};
   if (w.has_pose) {
     const auto& p = w.camera_pose_world;
-    Eigen::Quaterniond q(p.qw, p.qx, p.qy, p.qz);
-    if (!(std::abs(q.norm() - 1.0) <= 1e-3)) {  // also false for NaN
-      return InvalidArgument(who + ": camera_pose_world's quaternion is not of unit length");
+    if (const std::string problem = dds::PoseProblem(p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw);
+        !problem.empty()) {
+      return InvalidArgument(who + ": " + problem);
     }
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return InvalidArgument(who + ": camera_pose_world's position is not finite");
-    }
+    const Eigen::Quaterniond q(p.qw, p.qx, p.qy, p.qz);
     Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
     X_WC.linear() = q.normalized().toRotationMatrix();
     X_WC.translation() = Eigen::Vector3d(p.x, p.y, p.z);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include "camera_frames.h"
@@ -58,6 +59,13 @@ TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
   auto refused = publisher.value()->Publish(bad);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().message, "frame: rgb has 5 bytes; width*height*3 is 24");
+  // So is one whose camera model would turn every point into NaN (the daemon's own check).
+  bad.rgb.resize(24);
+  bad.fx = std::numeric_limits<double>::quiet_NaN();
+  refused = publisher.value()->Publish(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message,
+            "frame: fx and fy must be in [1, 1e6] px, cx and cy in [-1e6, 1e6] px");
 
   // Two rendered views of the still breakfast counter, sent at 5 Hz with fresh stamps.
   auto scene = LoadBuiltinScene("breakfast");
