@@ -21,13 +21,7 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::TestDomain;
-
-// Sanitizer builds analyse a frame several times slower: their waits are scaled
-// (SHERLOCK_TEST_TIME_SCALE, set by scripts/test for the ASan and TSan stages).
-double TimeScale() {
-  const char* s = std::getenv("SHERLOCK_TEST_TIME_SCALE");
-  return s != nullptr && std::atof(s) >= 1 ? std::atof(s) : 1.0;
-}
+using testing::TimeScale;
 
 TEST(StaleSourceTest, AnswersFromTheBeliefStateSayTheyAreStaleOnceTheSensorStops) {
   const int domain = TestDomain();

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -115,6 +117,15 @@ std::string WriteConfig(const std::string& text) {
   close(fd);
   std::ofstream(path) << text;
   return path;
+}
+
+double TimeScale() {
+  const char* s = std::getenv("SHERLOCK_TEST_TIME_SCALE");
+  return s != nullptr && std::atof(s) >= 1 ? std::atof(s) : 1.0;
+}
+
+std::chrono::milliseconds Scaled(std::chrono::milliseconds wait) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(wait.count() * TimeScale()));
 }
 
 }  // namespace sherlock::testing

@@ -23,24 +23,28 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::Scaled;
 using testing::TestDomain;
+using testing::TimeScale;
 using testing::ToCameraFrame;
 using testing::WriteConfig;
 
 TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
   const int domain = TestDomain();
+  // The long annotator budget lets a sanitized daemon's slower annotators finish (they would be
+  // stopped, then disabled); its waits are scaled for the same reason.
   ChildProcess daemon({BinaryPath("sherlockd"), "--config",
-                       WriteConfig("source: {type: dds}\nrate_hz: 2\n"), "--domain",
-                       std::to_string(domain)});
+                       WriteConfig("source: {type: dds}\nrate_hz: 2\nannotator_timeout_ms: 3000\n"),
+                       "--domain", std::to_string(domain)});
   client::ClientOptions options;
   options.domain_id = domain;
-  options.discovery_timeout = 20s;
+  options.discovery_timeout = Scaled(20s);
   auto publisher = client::FramePublisher::Create(options);  // first: it configures the domain
   ASSERT_TRUE(publisher.ok()) << publisher.error().message;
   auto connected = client::Client::Connect(options);
   ASSERT_TRUE(connected.ok()) << connected.error().message << daemon.Output();
   client::Client& c = *connected.value();
-  ASSERT_TRUE(publisher.value()->WaitForSubscriber(20s)) << daemon.Output();
+  ASSERT_TRUE(publisher.value()->WaitForSubscriber(Scaled(20s))) << daemon.Output();
 
   // Before any frame the source says it is waiting.
   std::this_thread::sleep_for(2500ms);  // Status comes once a second
@@ -78,7 +82,7 @@ TEST(FrameSourceTest, FramesFromTheTopicBecomeTheWorldAndAStalledSensorShows) {
     frames.push_back(ToCameraFrame(**f));
   }
   std::vector<client::WorldObject> world;
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  const auto give_up = std::chrono::steady_clock::now() + 60s * TimeScale();
   for (int i = 0; std::chrono::steady_clock::now() < give_up && world.size() < 4; ++i) {
     client::CameraFrame& f = frames[i % 2];
     f.stamp_ns = testing::WallClockNs();
