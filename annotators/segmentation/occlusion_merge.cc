@@ -19,6 +19,7 @@ constexpr double kMinRowShare = 0.4;
 constexpr int kMinRows = 3;
 constexpr float kFootprintShare = 1.5f;  // centres closer than this share of the summed radii
 constexpr float kRimAgreement_m = 0.02f;
+constexpr float kMaxObjectRadius_m = 0.15f;  // OrganizedClusters' max_footprint_radius_m default
 
 // Share of the rows both parts cover where `left` and `right` are separated by an occluder.
 bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
@@ -184,14 +185,24 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
             (left.mean_rgb - right.mean_rgb).norm() > kColourAgreement) {
           continue;
         }
-        if (!SplitByOccluder(cloud, left, right)) continue;
+        // One object is no wider than OrganizedClusters keeps: two products either side of the
+        // one in front of them (a shelf row pushed back beside a full one) stay two.
         const size_t na = left.pixels.size(), nb = right.pixels.size();
+        const float wl = static_cast<float>(na) / static_cast<float>(na + nb), wr = 1.f - wl;
+        const float d2 = (left.footprint_uv_m - right.footprint_uv_m).squaredNorm();
+        const float joint_r2 = wl * left.footprint_radius_m * left.footprint_radius_m +
+                               wr * right.footprint_radius_m * right.footprint_radius_m +
+                               wl * wr * d2;
+        if (joint_r2 > kMaxObjectRadius_m * kMaxObjectRadius_m) continue;
+        if (!SplitByOccluder(cloud, left, right)) continue;
         left.pixels.insert(left.pixels.end(), right.pixels.begin(), right.pixels.end());
         right.pixels.clear();
         const float wa = static_cast<float>(na) / static_cast<float>(na + nb);
         left.mean_rgb = wa * left.mean_rgb + (1.f - wa) * right.mean_rgb;
         left.top_height_m = std::max(left.top_height_m, right.top_height_m);
         left.bottom_height_m = std::min(left.bottom_height_m, right.bottom_height_m);
+        left.footprint_uv_m = wl * left.footprint_uv_m + wr * right.footprint_uv_m;
+        left.footprint_radius_m = std::sqrt(joint_r2);
         RefreshPixelStats(cloud, left);
         right.row_max = -1;
         merged = true;
@@ -295,7 +306,8 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
 
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
                            std::vector<ClusterPart>& parts) {
-  constexpr float kReach_m = 0.05f;  // beyond twice the larger part's RMS radius
+  constexpr float kReach_m = 0.05f;          // beyond twice the larger part's RMS radius
+  constexpr float kMaxHostRadius_m = 0.15f;  // OrganizedClusters' max_footprint_radius_m default
   // Smallest first, so that the pieces of a handle gather before the handle joins the body.
   std::vector<size_t> order(parts.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -312,6 +324,13 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       const ClusterPart& big = parts[p];
       if (p == f || big.support != fragment.support ||
           big.pixels.size() <= fragment.pixels.size()) {
+        continue;
+      }
+      // A part too wide to be an object (a wall behind the table) hosts only the smaller
+      // fragments (its own pieces, dropped with it): the white bottle before the white wall is an
+      // object of its own.
+      if (big.footprint_radius_m > kMaxHostRadius_m &&
+          2 * fragment.pixels.size() >= fragment_points) {
         continue;
       }
       const float overlap = std::min(big.top_height_m, fragment.top_height_m) -
