@@ -186,9 +186,15 @@ bool GapIsOccluded(const PlaneFit& plane, const std::vector<Sample>& samples, fl
   std::vector<cv::Point2f> both(a), joint;
   both.insert(both.end(), b.begin(), b.end());
   cv::convexHull(both, joint, /*clockwise=*/false);
+  // A cheap box test first: most samples lie outside the joint hull.
+  float u0 = 1e9f, v0 = 1e9f, u1 = -1e9f, v1 = -1e9f;
+  for (const auto& q : joint) {
+    u0 = std::min(u0, q.x), v0 = std::min(v0, q.y), u1 = std::max(u1, q.x), v1 = std::max(v1, q.y);
+  }
   size_t in_gap = 0, below = 0;
   for (const Sample& s : samples) {
     const cv::Point2f q(u.dot(s.p_C), v.dot(s.p_C));
+    if (q.x < u0 || q.y < v0 || q.x > u1 || q.y > v1) continue;
     if (cv::pointPolygonTest(joint, q, false) < 0 || cv::pointPolygonTest(a, q, false) >= 0 ||
         cv::pointPolygonTest(b, q, false) >= 0) {
       continue;
