@@ -119,6 +119,12 @@ std::string WriteConfig(const std::string& text) {
   return path;
 }
 
+std::string TempPath(const std::string& prefix) {
+  std::string pattern = "/tmp/" + prefix + "-XXXXXX";
+  close(mkstemp(pattern.data()));
+  return pattern;
+}
+
 double TimeScale() {
   const char* s = std::getenv("SHERLOCK_TEST_TIME_SCALE");
   return s != nullptr && std::atof(s) >= 1 ? std::atof(s) : 1.0;

@@ -45,6 +45,9 @@ int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeo
 /// Writes `text` (a daemon config) to a fresh file under /tmp; returns its path.
 std::string WriteConfig(const std::string& text);
 
+/// Makes a fresh empty file /tmp/<prefix>-XXXXXX; returns its path.
+std::string TempPath(const std::string& prefix);
+
 /// How much longer than in the release build a daemon takes here: sanitizer builds analyse a
 /// frame several times slower, so waits on a daemon's progress are multiplied by this
 /// (SHERLOCK_TEST_TIME_SCALE, set by scripts/test for the ASan and TSan stages; 1 otherwise).

@@ -22,14 +22,8 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::RunCommand;
+using testing::TempPath;
 using testing::TestDomain;
-
-std::string TempPath(const char* pattern_prefix) {
-  std::string pattern = std::string("/tmp/") + pattern_prefix + "-XXXXXX";
-  const int fd = mkstemp(pattern.data());
-  close(fd);
-  return pattern;
-}
 
 TEST(RecordTest, ReplayFeedsTheDaemonAndRecordWritesTheTopicBack) {
   // Two rendered views of the breakfast counter, recorded.

@@ -21,14 +21,9 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::RunCommand;
+using testing::TempPath;
 using testing::TestDomain;
 using testing::WriteConfig;
-
-std::string TempPath(const char* prefix) {
-  std::string pattern = std::string("/tmp/") + prefix + "-XXXXXX";
-  close(mkstemp(pattern.data()));
-  return pattern;
-}
 
 // Waits until the published world holds at least `n` objects; returns the last world read.
 std::vector<client::WorldObject> WaitForWorld(client::Client& c, size_t n) {
