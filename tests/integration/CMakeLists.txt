@@ -16,9 +16,8 @@ add_dependencies(demo_test sherlockd sherlock)
 sherlock_test(world_test SOURCES daemon_process.cc test_client.cc world_test.cc
               LIBS sherlock::client sherlock::engine nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(world_test sherlockd sherlock)
-# release_only: too slow to confirm objects in time under ASan (see scripts/test).
 sherlock_test(frame_source_test SOURCES daemon_process.cc camera_frames.cc frame_source_test.cc
-              LIBS sherlock::client sherlock::engine LABELS release_only)
+              LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(frame_source_test sherlockd)
 # release_only: too slow to confirm objects in time under ASan (see scripts/test).
 sherlock_test(task_test SOURCES daemon_process.cc test_client.cc task_test.cc
