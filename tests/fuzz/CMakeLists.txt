@@ -46,5 +46,5 @@ sherlock_fuzzer(query_sample SOURCES ${PROJECT_SOURCE_DIR}/server/service/query_
                 LIBS sherlock::query)
 target_link_libraries(query_sample_fuzz PRIVATE sherlock::base sherlock::idl)
 sherlock_fuzzer(frame_sample SOURCES ${PROJECT_SOURCE_DIR}/server/daemon/frame_wire.cc
-                LIBS sherlock::engine)
+                ${PROJECT_SOURCE_DIR}/client/dds/frame_checks.cc LIBS sherlock::engine)
 target_link_libraries(frame_sample_fuzz PRIVATE sherlock::idl)
