@@ -1,11 +1,8 @@
 #include "annotators/experts/orb_keypoints.h"
 
-#include <algorithm>
-#include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
-#include "annotators/experts/keypoint_crop.h"
-#include "engine/cas/annotations.h"
+#include "annotators/experts/keypoint_annotation.h"
 #include "engine/cas/views.h"
 
 namespace sherlock {
@@ -14,6 +11,7 @@ namespace {
 // ORB's descriptor patch is 31 pixels wide: corners closer than this to the crop's border get
 // no descriptor, so the crop reaches this far beyond the region where the image allows.
 constexpr int kPatchMargin_px = 32;
+constexpr int kOrbBytes = 32;  // 256 binary tests
 
 }  // namespace
 
@@ -44,29 +42,10 @@ OrbKeypointsAnnotator::OrbKeypointsAnnotator(const ParameterMap& params)
       min_pixels_(static_cast<int>(params.GetInt("min_pixels"))) {}
 
 Status OrbKeypointsAnnotator::Process(Cas& cas, const RunContext& context) {
-  const RgbImage& rgb = cas.frame().rgb;
-  if (rgb.empty()) return FailedPrecondition("OrbKeypoints: needs the rgb view");
   cv::Ptr<cv::ORB> orb = cv::ORB::create(max_keypoints_, 1.2f, 4, 31, 0, 2, cv::ORB::HARRIS_SCORE,
                                          31, fast_threshold_);
-  for (Hypothesis& hyp : cas.hypotheses()) {
-    if (context.ShouldStop()) return Cancelled("OrbKeypoints: told to stop");
-    if (static_cast<int>(hyp.pixels().size()) < min_pixels_) continue;
-    const std::optional<KeypointCrop> crop = CropForKeypoints(rgb, hyp, kPatchMargin_px);
-    if (!crop) continue;
-    std::vector<cv::KeyPoint> keypoints;
-    cv::Mat descriptors;
-    orb->detectAndCompute(crop->grey, crop->mask, keypoints, descriptors);
-    Keypoints out;
-    out.source = "OrbKeypoints";
-    out.descriptor_bytes = descriptors.empty() ? 32 : descriptors.cols;
-    for (size_t k = 0; k < keypoints.size(); ++k) {
-      AddKeypointPlace(*crop, keypoints[k], out);
-      const uint8_t* row = descriptors.ptr<uint8_t>(static_cast<int>(k));
-      out.descriptors.insert(out.descriptors.end(), row, row + descriptors.cols);
-    }
-    hyp.Add(std::move(out));
-  }
-  return Status::Ok();
+  return AnnotateKeypoints(cas, context, *orb,
+                           {"OrbKeypoints", kPatchMargin_px, min_pixels_, kOrbBytes});
 }
 
 }  // namespace sherlock

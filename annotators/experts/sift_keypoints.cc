@@ -1,12 +1,8 @@
 #include "annotators/experts/sift_keypoints.h"
 
-#include <algorithm>
-#include <cmath>
-#include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
-#include "annotators/experts/keypoint_crop.h"
-#include "engine/cas/annotations.h"
+#include "annotators/experts/keypoint_annotation.h"
 #include "engine/cas/views.h"
 
 namespace sherlock {
@@ -48,31 +44,9 @@ SiftKeypointsAnnotator::SiftKeypointsAnnotator(const ParameterMap& params)
       min_pixels_(static_cast<int>(params.GetInt("min_pixels"))) {}
 
 Status SiftKeypointsAnnotator::Process(Cas& cas, const RunContext& context) {
-  const RgbImage& rgb = cas.frame().rgb;
-  if (rgb.empty()) return FailedPrecondition("SiftKeypoints: needs the rgb view");
   cv::Ptr<cv::SIFT> sift = cv::SIFT::create(max_keypoints_, 3, contrast_threshold_);
-  for (Hypothesis& hyp : cas.hypotheses()) {
-    if (context.ShouldStop()) return Cancelled("SiftKeypoints: told to stop");
-    if (static_cast<int>(hyp.pixels().size()) < min_pixels_) continue;
-    const std::optional<KeypointCrop> crop = CropForKeypoints(rgb, hyp, kSupportMargin_px);
-    if (!crop) continue;
-    std::vector<cv::KeyPoint> keypoints;
-    cv::Mat descriptors;
-    sift->detectAndCompute(crop->grey, crop->mask, keypoints, descriptors);
-    Keypoints out;
-    out.source = "SiftKeypoints";
-    out.descriptor_bytes = kSiftBytes;
-    for (size_t k = 0; k < keypoints.size() && static_cast<int>(k) < descriptors.rows; ++k) {
-      AddKeypointPlace(*crop, keypoints[k], out);
-      const float* row = descriptors.ptr<float>(static_cast<int>(k));
-      for (int j = 0; j < kSiftBytes; ++j) {
-        out.descriptors.push_back(
-            static_cast<uint8_t>(std::clamp(std::lround(row[j]), long{0}, long{255})));
-      }
-    }
-    hyp.Add(std::move(out));
-  }
-  return Status::Ok();
+  return AnnotateKeypoints(cas, context, *sift,
+                           {"SiftKeypoints", kSupportMargin_px, min_pixels_, kSiftBytes});
 }
 
 }  // namespace sherlock
