@@ -117,6 +117,9 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
     scan = override_;
   }
   const FrameReport report = executor_.Run(scan ? *scan : pipeline_, *cas, options);
+  // A frame cut short by shutdown lacks the annotators that were told to stop: handed on, it
+  // would read as a world without its objects (the belief state would mark them disappeared).
+  if (stop.stop_requested()) return;
   std::shared_ptr<const Cas> done = std::move(cas);
   if (consumer_) consumer_(done, report);
   std::lock_guard lock(mu_);

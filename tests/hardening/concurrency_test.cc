@@ -95,6 +95,30 @@ TEST(LoopConcurrency, QueryThreadsReadTheLoopAndSwapItsPipelineWhileItRuns) {
   EXPECT_EQ(loop.stats().frames, static_cast<uint64_t>(consumed));
 }
 
+// Stopping the loop tells the running annotators to stop; what they leave is not a frame of the
+// world (no objects where there are some), so neither the consumer nor a query sees it.
+TEST(LoopConcurrency, AFrameCutShortByStopIsHandedToNobody) {
+  testing::sleeper_returns_at_once = false;
+  testing::sleeper_was_stopped = false;
+  const Pipeline own = Build({"Sleeper"});
+  Executor executor(2);
+  std::atomic<int> consumed{0};
+  ContinuousLoop loop(std::make_unique<TinySource>(), own, executor, 1.0, 0,
+                      [&](const std::shared_ptr<const Cas>&, const FrameReport&) { ++consumed; });
+  const int starts_before = testing::sleeper_starts;
+  loop.Start();
+  const auto give_up = std::chrono::steady_clock::now() + 30s;
+  while (testing::sleeper_starts == starts_before && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(10ms);  // until the Sleeper runs (10 s unless told to stop)
+  }
+  ASSERT_GT(testing::sleeper_starts, starts_before);
+  loop.Stop();
+  EXPECT_TRUE(testing::sleeper_was_stopped);
+  EXPECT_EQ(consumed, 0);
+  EXPECT_EQ(loop.latest(), nullptr);
+  EXPECT_EQ(loop.stats().frames, 0u);
+}
+
 TEST(ExecutorConcurrency, PlannedPipelinesOfSeveralQueriesShareOneExecutor) {
   const Pipeline p = Build({"FrameLevel", "Generator", "MarkerX", "MarkerY", "NeedsX"});
   Executor executor(2);

@@ -13,6 +13,7 @@ namespace sherlock::testing {
 std::atomic<int> constructions{0};
 std::atomic<bool> sleeper_was_stopped{false};
 std::atomic<bool> sleeper_returns_at_once{false};
+std::atomic<int> sleeper_starts{0};
 
 namespace {
 
@@ -100,6 +101,7 @@ class Sleeper final : public Annotator {
   explicit Sleeper(const ParameterMap&) { ++constructions; }
   Status Process(Cas&, const RunContext& context) override {
     sleeper_was_stopped = false;
+    ++sleeper_starts;
     if (sleeper_returns_at_once) return Status::Ok();
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (std::chrono::steady_clock::now() < give_up) {

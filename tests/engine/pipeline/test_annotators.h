@@ -38,5 +38,7 @@ void ResetBarrier();
 extern std::atomic<bool> sleeper_was_stopped;
 /// Makes Sleeper return at once (an annotator back within its budget).
 extern std::atomic<bool> sleeper_returns_at_once;
+/// How many times a Sleeper has started to run.
+extern std::atomic<int> sleeper_starts;
 
 }  // namespace sherlock::testing
