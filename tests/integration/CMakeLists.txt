@@ -19,9 +19,9 @@ add_dependencies(world_test sherlockd sherlock)
 sherlock_test(frame_source_test SOURCES daemon_process.cc camera_frames.cc frame_source_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(frame_source_test sherlockd)
-# release_only: too slow to confirm objects in time under ASan (see scripts/test).
+# Its daemons get the sanitizer's annotator budget and Scaled() waits: it runs in the ASan stage.
 sherlock_test(task_test SOURCES daemon_process.cc test_client.cc task_test.cc
-              LIBS sherlock::client sherlock::base sherlock::engine LABELS release_only)
+              LIBS sherlock::client sherlock::base sherlock::engine LABELS integration)
 add_dependencies(task_test sherlockd sherlock)
 sherlock_test(record_test SOURCES daemon_process.cc record_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)
@@ -37,7 +37,7 @@ sherlock_test(cli_help_test SOURCES daemon_process.cc cli_help_test.cc LABELS in
 get_property(server_targets DIRECTORY ${PROJECT_SOURCE_DIR}/server PROPERTY BUILDSYSTEM_TARGETS)
 list(FILTER server_targets INCLUDE REGEX "^sherlock-")
 add_dependencies(cli_help_test sherlock ${server_targets})
-# release_only: too slow to confirm objects in time under ASan (see scripts/test).
+# As task_test: the sanitizer's annotator budget and Scaled() waits; it runs in the ASan stage.
 sherlock_test(replay_world_test SOURCES daemon_process.cc test_client.cc replay_world_test.cc
-              LIBS sherlock::client sherlock::engine LABELS release_only)
+              LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(replay_world_test sherlockd sherlock sherlock-record sherlock-replay)

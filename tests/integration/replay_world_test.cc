@@ -21,6 +21,7 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::RunCommand;
+using testing::Scaled;
 using testing::TempPath;
 using testing::TestDomain;
 using testing::WriteConfig;
@@ -28,7 +29,7 @@ using testing::WriteConfig;
 // Waits until the published world holds at least `n` objects; returns the last world read.
 std::vector<client::WorldObject> WaitForWorld(client::Client& c, size_t n) {
   std::vector<client::WorldObject> world;
-  const auto give_up = std::chrono::steady_clock::now() + 90s;
+  const auto give_up = std::chrono::steady_clock::now() + Scaled(90s);
   while (std::chrono::steady_clock::now() < give_up) {
     auto w = c.ReadWorld(5s);
     if (w.ok()) world = w.value();
@@ -76,7 +77,11 @@ TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
       ASSERT_TRUE((*writer)->Write(**f).ok());
     }
   }
-  const std::string config = WriteConfig("source: {type: dds}\nrate_hz: 2\n");
+  // The annotator budget lets a sanitized daemon's slower annotators finish (past the default
+  // 200 ms they are stopped, then disabled); the waits are Scaled() for the same reason.
+  const std::string config =
+      WriteConfig("source: {type: dds}\nrate_hz: 2\nannotator_timeout_ms: 3000\n");
+  const std::string wait_ms = std::to_string(Scaled(20s).count());
   const int domain_a = TestDomain();
   const int domain_b = domain_a + 100;  // TestDomain() gives 1..90: no other test is there
   ChildProcess daemon_a(
@@ -84,14 +89,14 @@ TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
   auto a = testing::Connect(domain_a);
   ASSERT_NE(a, nullptr) << daemon_a.Output();
   ChildProcess driver({BinaryPath("sherlock-replay"), camera, "--rate", "4", "--loop", "--domain",
-                       std::to_string(domain_a), "--wait-ms", "20000"});
+                       std::to_string(domain_a), "--wait-ms", wait_ms});
 
   // Daemon A perceives the counter; meanwhile its Frame topic is recorded.
   const std::string recording = TempPath("sherlock-recorded");
   std::string out;
   ASSERT_EQ(RunCommand({BinaryPath("sherlock"), "record", recording, "--count", "8", "--domain",
                         std::to_string(domain_a)},
-                       out, 60000),
+                       out, Scaled(60s).count()),
             0)
       << out << driver.Output();
   const auto world_a = WaitForWorld(*a, 4);
@@ -103,11 +108,11 @@ TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
       {BinaryPath("sherlockd"), "--config", config, "--domain", std::to_string(domain_b)});
   auto b = testing::Connect(domain_b);
   ASSERT_NE(b, nullptr) << daemon_b.Output();
-  auto empty = b->ReadWorld(5s);
+  auto empty = b->ReadWorld(Scaled(5s));
   ASSERT_TRUE(empty.ok()) << empty.error().message;
   EXPECT_TRUE(empty.value().empty()) << "daemon B restored a world it should not have";
   ChildProcess replay({BinaryPath("sherlock"), "replay", recording, "--rate", "4", "--loop",
-                       "--domain", std::to_string(domain_b), "--wait-ms", "20000"});
+                       "--domain", std::to_string(domain_b), "--wait-ms", wait_ms});
   const auto world_b = WaitForWorld(*b, world_a.size());
   EXPECT_GE(world_b.size(), world_a.size()) << daemon_b.Output() << replay.Output();
   // The same objects, where daemon A believes them.

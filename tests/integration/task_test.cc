@@ -30,18 +30,28 @@ using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::Connect;
 using testing::RunCommand;
+using testing::Scaled;
 using testing::TestDomain;
 using testing::WriteConfig;
 
+// The annotator budget lets a sanitized daemon's slower annotators finish (past the default
+// 200 ms they would be stopped, then disabled, and no object confirmed); the tests' waits on the
+// daemon are Scaled() for the same reason. Every config here has it.
 // Two workers: one task at a time (one worker stays free for queries).
 const char kConfig[] =
     "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
     "rate_hz: 2\n"
-    "queries: {workers: 2}\n";
+    "queries: {workers: 2}\n"
+    "annotator_timeout_ms: 3000\n";
+
+// A CLI --timeout-ms for a wait that takes `wait` in the release build.
+std::string TimeoutMs(std::chrono::milliseconds wait) {
+  return std::to_string(Scaled(wait).count());
+}
 
 // The believed object that is green (the cereal box), waiting for it to be confirmed.
 std::optional<client::WorldObject> GreenBox(client::Client& c) {
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  const auto give_up = std::chrono::steady_clock::now() + Scaled(60s);
   while (std::chrono::steady_clock::now() < give_up) {
     auto world = c.ReadWorld(5s);
     if (world.ok()) {
@@ -63,9 +73,9 @@ struct Updates {
     seen.push_back(o);
     cv.notify_all();
   }
-  bool WaitFor(size_t n) {
+  bool WaitFor(size_t n, std::chrono::milliseconds wait = Scaled(30s)) {
     std::unique_lock lock(mu);
-    return cv.wait_for(lock, 30s, [&] { return seen.size() >= n; });
+    return cv.wait_for(lock, wait, [&] { return seen.size() >= n; });
   }
 };
 
@@ -84,11 +94,12 @@ TEST(TaskTest, TrackFollowsOneObjectFrameByFrameUntilStopped) {
     auto task = c->Track(target, [&](const client::ObjectAnswer& o) { updates.Add(o); });
     ASSERT_TRUE(updates.WaitFor(3)) << target << "\n" << daemon.Output();
     // A track holds one of the two workers: a second is refused, queries are still answered.
-    const client::QueryResult second = c->Query("(track (an object (color red)) (command start))");
+    const client::QueryResult second =
+        c->Query("(track (an object (color red)) (command start))", Scaled(5s));
     EXPECT_EQ(second.status_code, static_cast<int>(StatusCode::kResourceExhausted))
         << second.status_message;
-    EXPECT_TRUE(c->Detect("(an object (color green))").ok());
-    const client::QueryResult end = task->Stop();
+    EXPECT_TRUE(c->Detect("(an object (color green))", Scaled(5s)).ok());
+    const client::QueryResult end = task->Stop(Scaled(5s));
     ASSERT_TRUE(end.ok()) << end.status_message;
     EXPECT_NE(end.status_message.find("stopped by (command stop) after"), std::string::npos)
         << end.status_message;
@@ -107,15 +118,15 @@ TEST(TaskTest, TrackFollowsOneObjectFrameByFrameUntilStopped) {
   }
 
   // Stopping a track nobody started says so.
-  const client::QueryResult none = c->Query("(track (query-id 999) (command stop))");
+  const client::QueryResult none = c->Query("(track (query-id 999) (command stop))", Scaled(5s));
   EXPECT_EQ(none.status_code, static_cast<int>(StatusCode::kNotFound));
   EXPECT_EQ(none.status_message, "no running track of this client started by query 999");
 
   // `sherlock track` prints updates and stops itself after --count.
   std::string out;
   EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "track", box->id, "--count", "2", "--domain",
-                        std::to_string(domain)},
-                       out, 60000),
+                        std::to_string(domain), "--timeout-ms", TimeoutMs(5s)},
+                       out, Scaled(60s).count()),
             0)
       << out;
   EXPECT_NE(out.find("#" + box->id + "  "), std::string::npos) << out;
@@ -134,10 +145,17 @@ TEST(TaskTest, ATrackEndsWhenItsClientGoesAway) {
   {
     // A CLI track killed without a word: its task holds the only task slot until the daemon
     // notices that the client is gone (its DDS lease runs out).
-    ChildProcess cli(
-        {BinaryPath("sherlock"), "track", box->id, "--domain", std::to_string(domain)});
-    std::this_thread::sleep_for(3s);
-    const client::QueryResult busy = c->Query("(track (an object (color red)) (command start))");
+    ChildProcess cli({BinaryPath("sherlock"), "track", box->id, "--domain", std::to_string(domain),
+                      "--timeout-ms", TimeoutMs(5s)});
+    // Its track runs once it prints an update (a fixed sleep was too short for a sanitized CLI).
+    const auto started_by = std::chrono::steady_clock::now() + Scaled(20s);
+    while (cli.Output().find("  frame ") == std::string::npos &&
+           std::chrono::steady_clock::now() < started_by) {
+      std::this_thread::sleep_for(100ms);
+    }
+    ASSERT_NE(cli.Output().find("  frame "), std::string::npos) << cli.Output();
+    const client::QueryResult busy =
+        c->Query("(track (an object (color red)) (command start))", Scaled(5s));
     ASSERT_EQ(busy.status_code, static_cast<int>(StatusCode::kResourceExhausted))
         << busy.status_message << "\n"
         << cli.Output();
@@ -145,20 +163,20 @@ TEST(TaskTest, ATrackEndsWhenItsClientGoesAway) {
   }
   Updates updates;
   std::unique_ptr<client::Task> task;
-  const auto give_up = std::chrono::steady_clock::now() + 40s;
+  const auto give_up = std::chrono::steady_clock::now() + Scaled(40s);
   while (std::chrono::steady_clock::now() < give_up) {
-    auto refused = std::make_shared<std::atomic<bool>>(false);  // outlives this iteration
-    task = c->Track(
-        box->id, [&](const client::ObjectAnswer& o) { updates.Add(o); },
-        [refused](const client::QueryResult& r) {
-          *refused = r.status_code == static_cast<int>(StatusCode::kResourceExhausted);
-        });
-    std::this_thread::sleep_for(1s);
-    if (!*refused) break;
+    task = c->Track(box->id, [&](const client::ObjectAnswer& o) { updates.Add(o); });
+    // Refused (the slot is still held: the task is done at once) or running (updates come):
+    // told by an answer, not by a fixed wait that a slow daemon could outlast.
+    while (!task->done() && !updates.WaitFor(1, 100ms) &&
+           std::chrono::steady_clock::now() < give_up) {
+    }
+    if (!task->done()) break;
     task.reset();
+    std::this_thread::sleep_for(500ms);
   }
   ASSERT_TRUE(updates.WaitFor(1)) << "the gone client's track still holds the task slot";
-  EXPECT_TRUE(task->Stop().ok());
+  EXPECT_TRUE(task->Stop(Scaled(5s)).ok());
 }
 
 TEST(TaskTest, CountSaysHowManyMatch) {
@@ -169,12 +187,12 @@ TEST(TaskTest, CountSaysHowManyMatch) {
   ASSERT_NE(c, nullptr) << daemon.Output();
   const auto box = GreenBox(*c);
   ASSERT_TRUE(box.has_value()) << daemon.Output();
-  const client::QueryResult green = c->Count("(an object (color green))");
+  const client::QueryResult green = c->Count("(an object (color green))", Scaled(5s));
   ASSERT_TRUE(green.ok()) << green.status_message;
   ASSERT_EQ(green.objects.size(), 1u) << green.status_message;
   EXPECT_EQ(green.objects[0].id, box->id);
   EXPECT_EQ(green.status_message, "1 counted from the belief state");
-  const client::QueryResult magenta = c->Count("(an object (color magenta))");
+  const client::QueryResult magenta = c->Count("(an object (color magenta))", Scaled(5s));
   ASSERT_TRUE(magenta.ok()) << magenta.status_message;
   EXPECT_TRUE(magenta.objects.empty());
   EXPECT_EQ(magenta.status_message.rfind("0 counted from the belief state: ", 0), 0u)
@@ -186,21 +204,21 @@ TEST(TaskTest, CountSaysHowManyMatch) {
     return "(an object (pose (" + std::to_string(x) + " " + std::to_string(p.y) + " " +
            std::to_string(p.z) + ")) (width 14 cm))";
   };
-  const client::QueryResult here = c->Count(around(p.x));
+  const client::QueryResult here = c->Count(around(p.x), Scaled(5s));
   ASSERT_TRUE(here.ok()) << here.status_message;
   ASSERT_EQ(here.objects.size(), 1u) << here.status_message;
   EXPECT_EQ(here.objects[0].id, box->id);
-  const client::QueryResult beside = c->Count(around(p.x + 0.5));
+  const client::QueryResult beside = c->Count(around(p.x + 0.5), Scaled(5s));
   EXPECT_TRUE(beside.objects.empty());
   EXPECT_EQ(beside.status_message,
             "0 counted from the belief state: none of the matching objects stands in the region");
-  const client::QueryResult half = c->Count("(an object (width 14 cm))");
+  const client::QueryResult half = c->Count("(an object (width 14 cm))", Scaled(5s));
   EXPECT_EQ(half.status_code, static_cast<int>(StatusCode::kInvalidArgument));
   EXPECT_EQ(half.status_message, "count: a region needs both (pose (x y z)) and (width w)");
   std::string out;
   EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "count", "(an object (color green))", "--domain",
-                        std::to_string(domain)},
-                       out),
+                        std::to_string(domain), "--timeout-ms", TimeoutMs(5s)},
+                       out, Scaled(20s).count()),
             0)
       << out;
   EXPECT_NE(out.find("1 object: 1 counted"), std::string::npos) << out;
@@ -209,10 +227,11 @@ TEST(TaskTest, CountSaysHowManyMatch) {
 TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
   const int domain = TestDomain();
   // Three workers: two tasks may run, so that the second scan is refused for being a scan.
-  ChildProcess daemon({BinaryPath("sherlockd"), "--config",
-                       WriteConfig("source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-                                   "rate_hz: 2\nqueries: {workers: 3}\n"),
-                       "--domain", std::to_string(domain)});
+  ChildProcess daemon(
+      {BinaryPath("sherlockd"), "--config",
+       WriteConfig("source: {type: scene, scene: breakfast, cached_frames: 2}\n"
+                   "rate_hz: 2\nqueries: {workers: 3}\nannotator_timeout_ms: 3000\n"),
+       "--domain", std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
   ASSERT_TRUE(GreenBox(*c).has_value()) << daemon.Output();
@@ -227,7 +246,7 @@ TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
   auto second = c->Scan("(an object (color red))", nullptr,
                         [&](const client::QueryResult& r) { refused.set_value(r); });
   auto r = refused.get_future();
-  ASSERT_EQ(r.wait_for(10s), std::future_status::ready);
+  ASSERT_EQ(r.wait_for(Scaled(10s)), std::future_status::ready);
   const client::QueryResult no = r.get();
   EXPECT_EQ(no.status_code, static_cast<int>(StatusCode::kFailedPrecondition));
   EXPECT_NE(no.status_message.find("a scan is running already (query " +
@@ -235,7 +254,7 @@ TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
             std::string::npos)
       << no.status_message;
   second.reset();
-  const client::QueryResult end = scan->Stop();
+  const client::QueryResult end = scan->Stop(Scaled(5s));
   ASSERT_TRUE(end.ok()) << end.status_message;
   EXPECT_NE(end.status_message.find("frames of the scanning pipeline"), std::string::npos)
       << end.status_message;
@@ -248,7 +267,7 @@ TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
     }
   }
   // The cutlery stays believed after the scan: the world has it.
-  auto world = c->ReadWorld(5s);
+  auto world = c->ReadWorld(Scaled(5s));
   ASSERT_TRUE(world.ok()) << world.error().message;
   std::lock_guard lock(found.mu);
   for (const auto& o : found.seen) {
@@ -269,7 +288,8 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
   const int domain = TestDomain();
   ChildProcess daemon({BinaryPath("sherlockd"), "--config",
                        WriteConfig("source: {type: scene, scene: supermarket-shelf, seed: 9201, "
-                                   "cached_frames: 2}\nrate_hz: 2\nqueries: {workers: 3}\n"),
+                                   "cached_frames: 2}\nrate_hz: 2\nqueries: {workers: 3}\n"
+                                   "annotator_timeout_ms: 3000\n"),
                        "--domain", std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
@@ -283,7 +303,7 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
   auto scan = c->Scan("(an object (type 'ShelfFloor'))",
                       [&](const client::ObjectAnswer& o) { floors.Add(o); });
   ASSERT_TRUE(floors.WaitFor(3)) << daemon.Output();
-  const client::QueryResult end = scan->Stop();
+  const client::QueryResult end = scan->Stop(Scaled(5s));
   ASSERT_TRUE(end.ok()) << end.status_message;
   EXPECT_NE(end.status_message.find("frames of the scanning pipeline"), std::string::npos)
       << end.status_message;
@@ -313,7 +333,7 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
                   "(an object (type '%s') (pose (%.3f 0.1 %.3f)) (width %.1f cm))",
                   article.at(front->class_name).c_str(), p.x(), p.z() - front->extent_m.z() / 2,
                   100 * front->extent_m.x() + 0.6);
-    const client::QueryResult counted = c->Count(query, 10s);
+    const client::QueryResult counted = c->Count(query, Scaled(10s));
     ASSERT_TRUE(counted.ok()) << query << ": " << counted.status_message;
     EXPECT_EQ(static_cast<int>(counted.objects.size()), rows)
         << id << ": " << counted.status_message;
@@ -339,8 +359,9 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
   char query[200];
   std::snprintf(query, sizeof query,
                 "(an object (type 'AN1003') (pose (%.3f 0.1 0.9)) (width 7 cm))", can_x);
-  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "count", query, "--domain", std::to_string(domain)},
-                       out, 30000),
+  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "count", query, "--domain", std::to_string(domain),
+                        "--timeout-ms", TimeoutMs(10s)},
+                       out, Scaled(30s).count()),
             0)
       << out;
   EXPECT_NE(out.find("3 objects: 3 counted in the facing by volume"), std::string::npos) << out;
@@ -348,14 +369,15 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
                 "(count (object (detect (an object ((type 'AN1003') (pose (%.3f 0.1 0.9 0 0 0 1)) "
                 "(width 0.07))))))",
                 can_x);
-  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "query", query, "--domain", std::to_string(domain)},
-                       out, 30000),
+  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "query", query, "--domain", std::to_string(domain),
+                        "--timeout-ms", TimeoutMs(10s)},
+                       out, Scaled(30s).count()),
             0)
       << out;
   EXPECT_NE(out.find("3 counted in the facing by volume"), std::string::npos) << out;
   // A facing the camera does not see is refused naming it, not counted as empty.
   const client::QueryResult away =
-      c->Count("(an object (type 'AN1003') (pose (3.0 0.1 0.9)) (width 7 cm))", 10s);
+      c->Count("(an object (type 'AN1003') (pose (3.0 0.1 0.9)) (width 7 cm))", Scaled(10s));
   EXPECT_EQ(away.status_code, static_cast<int>(StatusCode::kNotFound)) << away.status_message;
   EXPECT_EQ(away.status_message.rfind("FacingCount: the facing at (3.000 0.100 0.900) is not in "
                                       "view (the shelf front seen spans ",
