@@ -8,8 +8,18 @@ namespace sherlock {
 Roi RoiOfPixels(const std::vector<int32_t>& pixels, int width) {
   if (pixels.empty() || width <= 0) return {};
   int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = -1, y1 = -1;
+  // Pixel lists are mostly in scan order: the row is divided out only when a pixel leaves the
+  // previous pixel's row (a division per pixel cost more than the rest of the loop).
+  int y = 0;
+  int64_t row_start = 1, row_end = 0;  // empty: the first pixel divides
   for (int32_t i : pixels) {
-    const int x = i % width, y = i / width;
+    if (i < row_start || i >= row_end) {
+      y = i / width;
+      row_start = static_cast<int64_t>(y) * width;
+      row_end = row_start + width;
+      if (i < row_start) row_end = row_start;  // a negative index: never reused
+    }
+    const int x = static_cast<int>(i - row_start);
     x0 = std::min(x0, x);
     x1 = std::max(x1, x);
     y0 = std::min(y0, y);

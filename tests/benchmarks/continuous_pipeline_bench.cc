@@ -111,7 +111,8 @@ class Digest {
 };
 
 // The normals, every support plane (normal, offset, hull, inliers) and every hypothesis (pixels,
-// centroid) of each frame, hashed; prints one line per frame and the digest of all.
+// centroid, colour shares and histogram) of each frame, hashed; prints one line per frame and the
+// digest of all.
 int PrintDigests() {
   auto spec =
       LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
@@ -145,6 +146,12 @@ int PrintDigests() {
         frame.Add(cluster->centroid_C);
         frame.Add(cluster->support_index);
       }
+      if (const SemanticColor* color = hyp.Get<SemanticColor>()) {
+        for (const auto& [word, share] : color->shares) frame.Add(share);
+        frame.Add(color->confidence);
+      }
+      if (const ColorHistogram* histogram = hyp.Get<ColorHistogram>())
+        frame.AddAll(histogram->bins);
     }
     std::printf("frame %2zu: %zu planes (%zu inliers), %zu hypotheses (%zu px), digest %016llx\n",
                 f, planes->planes.size(), inliers, cas.hypotheses().size(), pixels,

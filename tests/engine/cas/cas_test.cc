@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -72,6 +73,31 @@ TEST(CasTest, HypothesesCarryTypedAnnotationsAndRoi) {
   EXPECT_EQ(h.annotations().GetAll<SemanticColor>().size(), 2u);
   EXPECT_EQ(h.Get<Shape>(), nullptr);
   EXPECT_EQ(h.Get<SemanticColor>()->type_name(), "SemanticColor");
+}
+
+// RoiOfPixels divides only when a pixel leaves the previous one's row: lists in scan order, out
+// of order, jumping back into a row seen before, and with negative indices (x and y then follow
+// C++ division, as a per-pixel i / width and i % width give them) all get the rectangle of
+// those per-pixel divisions.
+TEST(CasTest, RoiOfPixelsMatchesPerPixelDivisionInAnyOrder) {
+  auto reference = [](const std::vector<int32_t>& pixels, int width) {
+    int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
+    for (int32_t i : pixels) {
+      x0 = std::min(x0, i % width), x1 = std::max(x1, i % width);
+      y0 = std::min(y0, i / width), y1 = std::max(y1, i / width);
+    }
+    return Roi{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  };
+  const std::vector<std::vector<int32_t>> lists = {
+      {12, 13, 22, 35},                 // scan order
+      {35, 12, 39, 13, 22, 20, 21},     // out of order, back into rows already seen
+      {5, 6, 7, 8, 9, 10, 11, 29, 30},  // runs across row ends
+      {-3, -13, 4, 15},                 // negative indices
+      {99}};
+  for (const auto& pixels : lists) {
+    EXPECT_EQ(RoiOfPixels(pixels, 10), reference(pixels, 10));
+  }
+  EXPECT_EQ(RoiOfPixels({}, 10), Roi{});
 }
 
 TEST(CasTest, CopiesShareAnnotationsButNotLaterChanges) {
