@@ -91,7 +91,8 @@ std::vector<std::vector<int>> StepDependencies(
   return deps;
 }
 
-Result<Pipeline> Pipeline::Build(const Registry& registry, const PipelineSpec& spec) {
+Result<Pipeline> Pipeline::Build(const Registry& registry, const PipelineSpec& spec,
+                                 const std::vector<const AnnotatorDescriptor*>& already_run) {
   Pipeline p;
   p.name_ = spec.name;
   std::vector<const AnnotatorDescriptor*> descriptors;
@@ -103,8 +104,8 @@ Result<Pipeline> Pipeline::Build(const Registry& registry, const PipelineSpec& s
     descriptors.push_back(d);
   }
   for (size_t j = 0; j < descriptors.size(); ++j) {
-    const std::vector<const AnnotatorDescriptor*> earlier(descriptors.begin(),
-                                                          descriptors.begin() + j);
+    std::vector<const AnnotatorDescriptor*> earlier = already_run;
+    earlier.insert(earlier.end(), descriptors.begin(), descriptors.begin() + j);
     const std::vector<const AnnotatorDescriptor*> later(descriptors.begin() + j + 1,
                                                         descriptors.end());
     if (std::string m = MissingInput(registry, earlier, *descriptors[j], later); !m.empty()) {

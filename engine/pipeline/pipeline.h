@@ -23,7 +23,10 @@ class Pipeline {
  public:
   /// Builds and validates: every annotator and parameter must exist, and every input must be made
   /// by an earlier step or by the frame. The error names both ends and the type.
-  static Result<Pipeline> Build(const Registry& registry, const PipelineSpec& spec);
+  /// `already_run`: annotators that have run on the Cas this pipeline continues (a planned
+  /// query's experts on a copy of the continuous loop's Cas); their outputs count as made.
+  static Result<Pipeline> Build(const Registry& registry, const PipelineSpec& spec,
+                                const std::vector<const AnnotatorDescriptor*>& already_run = {});
 
   const std::string& name() const { return name_; }
   const std::vector<PipelineStep>& steps() const { return steps_; }

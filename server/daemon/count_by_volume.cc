@@ -7,6 +7,7 @@
 #include "kb/matching/candidate_from_cas.h"
 #include "server/daemon/answer_format.h"
 #include "server/daemon/perception_handler.h"
+#include "server/daemon/planned_run.h"
 
 namespace sherlock {
 
@@ -16,17 +17,15 @@ void PerceptionHandler::CountByVolume(const kb::Plan& plan, AnswerSink& sink) {
     sink.Finish(Unavailable("no frame has been analysed yet"));
     return;
   }
-  auto pipeline = Pipeline::Build(*context_.registry, plan.ToPipelineSpec("count"));
-  if (!pipeline.ok()) {
-    sink.Finish(pipeline.status().WithContext("count pipeline"));
+  auto run = RunPlan(*context_.registry, *context_.executor, plan, *latest.cas, "count");
+  if (!run.ok()) {
+    sink.Finish(run.status());
     return;
   }
-  Cas cas(latest.cas->frame_ptr());
-  const FrameReport report = context_.executor->Run(*pipeline, cas);
   // A facing the frame does not show (no shelf front, no back panel) is an error naming what
   // was not seen, not a count of 0.
-  if (!report.ok()) {
-    sink.Finish(report.FirstError());
+  if (!run->report.ok()) {
+    sink.Finish(run->report.FirstError());
     return;
   }
   std::string class_name;
@@ -38,7 +37,7 @@ void PerceptionHandler::CountByVolume(const kb::Plan& plan, AnswerSink& sink) {
   }
   // Only the counting expert makes hypotheses in this pipeline: one per product, at its place in
   // the row (the first one seen, the others behind it).
-  std::vector<kb::CandidateObject> counted = kb::CandidatesFromCas(cas);
+  std::vector<kb::CandidateObject> counted = kb::CandidatesFromCas(*run->cas);
   for (size_t k = 0; k < counted.size(); ++k) {
     counted[k].id = class_name + "@facing/" + std::to_string(k);
     if (!sink.Send(ToAnswer(counted[k], 1.0))) return;  // the client left

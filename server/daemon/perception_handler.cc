@@ -12,6 +12,7 @@
 #include "kb/planning/count_region.h"
 #include "server/daemon/answer_format.h"
 #include "server/daemon/belief_candidates.h"
+#include "server/daemon/planned_run.h"
 
 namespace sherlock {
 namespace {
@@ -54,31 +55,32 @@ void PerceptionHandler::Handle(const IncomingQuery& query, AnswerSink& sink) {
 
 Result<FoundObjects> PerceptionHandler::Find(const query::Query& query,
                                              const query::Description& description) {
-  const LatestAnalysis latest = context_.latest();
-  if (latest.cas == nullptr) return Unavailable("no frame has been analysed yet");
-  const auto snapshot = context_.belief->Snapshot();
-  const std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*snapshot);
+  std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
   const SnapshotBeliefs beliefs(believed);
   SHERLOCK_ASSIGN_OR_RETURN(kb::Plan plan,
                             context_.planner->PlanQuery(query, *context_.continuous, &beliefs));
-  const bool needs_more = std::any_of(plan.steps.begin(), plan.steps.end(),
-                                      [](const kb::PlannedStep& s) { return !s.from_continuous; });
+  return FindPlanned(plan, description, std::move(believed));
+}
+
+Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
+                                                    const query::Description& description,
+                                                    std::vector<kb::CandidateObject> believed) {
+  const LatestAnalysis latest = context_.latest();
+  if (latest.cas == nullptr) return Unavailable("no frame has been analysed yet");
   FoundObjects found;
   found.source = "belief state";
-  if (!needs_more) {
-    found.candidates = believed;
+  if (!NeedsExperts(plan)) {
+    found.candidates = std::move(believed);
   } else {
-    auto pipeline = Pipeline::Build(*context_.registry, plan.ToPipelineSpec("planned"));
-    if (!pipeline.ok()) return pipeline.status().WithContext("planned pipeline");
-    Cas cas(latest.cas->frame_ptr());
-    const FrameReport report = context_.executor->Run(*pipeline, cas);
-    if (!report.ok()) {
+    SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run, RunPlan(*context_.registry, *context_.executor, plan,
+                                                      *latest.cas, "planned"));
+    if (!run.report.ok()) {
       std::fprintf(stderr, "sherlockd: planned pipeline: %s\n",
-                   report.FirstError().ToString().c_str());
+                   run.report.FirstError().ToString().c_str());
     }
-    found.candidates = kb::CandidatesFromCas(cas);
+    found.candidates = kb::CandidatesFromCas(*run.cas);
     AdoptBeliefIds(found.candidates, believed);
-    found.source = "planned pipeline (" + std::to_string(pipeline->steps().size()) + " annotators)";
+    found.source = "planned pipeline (" + std::to_string(run.annotators) + " annotators)";
   }
   SHERLOCK_ASSIGN_OR_RETURN(auto match, context_.matcher->Match(description, found.candidates));
   found.ranked = match.matches;
@@ -104,31 +106,6 @@ void PerceptionHandler::Detect(const query::Query& query, const query::Descripti
     sink.Finish(Status(StatusCode::kOk, std::to_string(found->ranked.size()) +
                                             " matching from the " + found->source));
   }
-}
-
-void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& sink) {
-  const auto snapshot = context_.belief->Snapshot();
-  const auto object = snapshot->Find(inspect.object_id);
-  if (object == nullptr) {
-    sink.Finish(NotFound("no object #" + inspect.object_id + " in the belief state"));
-    return;
-  }
-  std::vector<kb::CandidateObject> all = CandidatesFromSnapshot(*snapshot, true);
-  auto it = std::find_if(all.begin(), all.end(),
-                         [&](const auto& c) { return c.id == inspect.object_id; });
-  if (it == all.end()) {
-    sink.Finish(FailedPrecondition("#" + inspect.object_id + " is still tentative"));
-    return;
-  }
-  std::vector<std::string> keywords;
-  for (const auto& k : inspect.keywords) keywords.push_back(k.name);
-  auto answer = InspectAnswer(*it, *object, keywords);
-  if (!answer.ok()) {
-    sink.Finish(answer.status());
-    return;
-  }
-  sink.Send(*answer);
-  sink.Finish(Status::Ok());
 }
 
 }  // namespace sherlock
@@ -191,9 +168,12 @@ void PerceptionHandler::Count(const query::TaskQuery& task, AnswerSink& sink) {
   const query::Description description = kb::WithoutTaskAttributes(*task.target);
   // Planned like every query: a product of known size in a facing is counted by volume by the
   // expert the knowledge base names; anything else from what a detect of the target finds.
+  // One plan: a count's plan without a counting expert is the plan of a detect of the target.
   query::Query count;
   count.body = task;
-  auto plan = context_.planner->PlanQuery(count, *context_.continuous);
+  std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
+  const SnapshotBeliefs beliefs(believed);
+  auto plan = context_.planner->PlanQuery(count, *context_.continuous, &beliefs);
   if (!plan.ok()) {
     sink.Finish(plan.status());
     return;
@@ -202,9 +182,7 @@ void PerceptionHandler::Count(const query::TaskQuery& task, AnswerSink& sink) {
     CountByVolume(*plan, sink);
     return;
   }
-  query::Query detect;
-  detect.body = query::DetectQuery{description};
-  auto found = Find(detect, description);
+  auto found = FindPlanned(*plan, description, std::move(believed));
   if (!found.ok()) {
     sink.Finish(found.status());
     return;

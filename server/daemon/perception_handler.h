@@ -53,7 +53,12 @@ struct FoundObjects {
 ///   pipeline runs on the latest frame, here on the query pool (never on the loop's thread),
 ///   and its hypotheses are matched; those that coincide with a belief-state object (within
 ///   5 cm) answer with its id.
-/// - inspect: the object's attributes from the belief state.
+/// - inspect: the experts the planner picks for the keywords, from the object's fused class and
+///   shape (a cylindrical container's :volume the cylinder fitter, its :opening the circle fit at
+///   its top, a cup's :grasp-points its handle, :keypoints ORB, :sift SIFT, :class the
+///   classifier), run on the latest frame like a detect's planned pipeline; the hypothesis
+///   nearest the object answers what they measured, the belief state the rest. A keyword whose
+///   expert found nothing answers "none" at confidence 0.
 /// - count: the objects a detect of the target finds (within a region when the target has
 ///   (pose x y z) and (width w)), then a final answer "N counted". A product whose size the
 ///   knowledge base gives, in a region (a facing: pose of its front on the floor, its width), is
@@ -84,7 +89,12 @@ class PerceptionHandler final : public QueryHandler {
   void Track(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Scan(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Task(const IncomingQuery& incoming, const query::TaskQuery& task, AnswerSink& sink);
+  /// Plans `query` against the belief state, then FindPlanned.
   Result<FoundObjects> Find(const query::Query& query, const query::Description& description);
+  /// The matches of `description` among `believed`, or, when `plan` needs experts, among the
+  /// hypotheses of its run on the latest frame (those near a believed object take its id).
+  Result<FoundObjects> FindPlanned(const kb::Plan& plan, const query::Description& description,
+                                   std::vector<kb::CandidateObject> believed);
   PerceptionContext context_;
 };
 
