@@ -110,7 +110,9 @@ TEST(ExecutorTest, AnAnnotatorOverrunningOnFramesInARowIsDisabledAndTheFramesGoO
   const Pipeline p = Build({"Generator", "Sleeper", "MarkerX"});
   Executor executor;
   ExecutionOptions options;
-  options.step_timeout = std::chrono::milliseconds(20);
+  // The budget binds Generator and MarkerX too, which take microseconds but must not be stopped
+  // when a loaded (sanitized) machine keeps their worker from running for a few milliseconds.
+  options.step_timeout = std::chrono::milliseconds(100);
   options.parallel = false;
   options.disable_after_overruns = 3;
   for (int frame = 0; frame < 5; ++frame) {
@@ -144,10 +146,13 @@ TEST(ExecutorTest, ADisabledAnnotatorIsRetriedLaterWithADoublingPause) {
   const Pipeline p = Build({"Generator", "Sleeper", "MarkerX"});
   Executor executor;
   ExecutionOptions options;
-  options.step_timeout = std::chrono::milliseconds(10);
+  // A budget that the Sleeper returning at once keeps on a loaded (sanitized) machine too.
+  options.step_timeout = std::chrono::milliseconds(100);
   options.parallel = false;
   options.disable_after_overruns = 2;
-  options.retry_disabled_after = std::chrono::milliseconds(300);
+  // 500 ms, doubled to 1000: the check inside the doubled pause (at 600 ms) tells doubling from
+  // not doubling with 400 ms to spare for a descheduled test thread.
+  options.retry_disabled_after = std::chrono::milliseconds(500);
   auto sleeper_ran = [&]() {
     Cas cas(TinyFrame());
     const FrameReport report = executor.Run(p, cas, options);
@@ -157,12 +162,12 @@ TEST(ExecutorTest, ADisabledAnnotatorIsRetriedLaterWithADoublingPause) {
   EXPECT_TRUE(sleeper_ran());
   EXPECT_TRUE(sleeper_ran());  // second overrun in a row: disabled from now on
   EXPECT_FALSE(sleeper_ran());
-  std::this_thread::sleep_for(std::chrono::milliseconds(350));
-  EXPECT_TRUE(sleeper_ran());  // the retry, which overruns again: disabled for 600 ms
+  std::this_thread::sleep_for(std::chrono::milliseconds(550));
+  EXPECT_TRUE(sleeper_ran());  // the retry, which overruns again: disabled for 1000 ms
   EXPECT_EQ(executor.Disabled(), std::vector<std::string>{"Sleeper"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(350));
-  EXPECT_FALSE(sleeper_ran());  // 350 ms < 600 ms
-  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_FALSE(sleeper_ran());  // 500 ms < 600 ms < 1000 ms
+  std::this_thread::sleep_for(std::chrono::milliseconds(450));
   // Past the doubled pause it is tried again; now within its budget, it is enabled again.
   testing::sleeper_returns_at_once = true;
   EXPECT_TRUE(sleeper_ran());
