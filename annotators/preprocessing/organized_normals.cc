@@ -62,16 +62,27 @@ float* ScratchStorage(int slot, size_t size) {
 // vectors), so a filter reads neighbours up to `pad` pixels away without bounds checks. Depth
 // planes are filled with NaN: a NaN depth fails every continuity test, which is how the window
 // is clipped at the border. Other planes are only read where a depth passed (zero elsewhere).
+// Only what lies outside `written` is filled: the caller writes every pixel of that rectangle
+// before reading the plane (filling all of the 11 planes cost 14 MB of stores per VGA frame).
+struct Rect {
+  int x0, y0, x1, y1;  // [x0, x1) x [y0, y1), image coordinates
+};
 class Plane {
  public:
-  Plane(int slot, int w, int h, int pad, int min_width, float fill = 0.f)
+  Plane(int slot, int w, int h, int pad, int min_width, float fill, Rect written)
       : pad_(pad),
         stride_((std::max(w, min_width) + kLanes - 1) / kLanes * kLanes + 2 * pad),
         data_(ScratchStorage(slot, static_cast<size_t>(stride_) * (h + 2 * pad))) {
-    // Filled a vector at a time (std::fill is a scalar loop at -O2); the size is a multiple of
-    // kLanes.
-    const size_t size = static_cast<size_t>(stride_) * (h + 2 * pad);
-    for (size_t i = 0; i < size; i += kLanes) Store(data_ + i, Splat(fill));
+    if (written.x1 <= written.x0 || written.y1 <= written.y0) written = {0, 0, 0, 0};
+    for (int y = -pad; y < h + pad; ++y) {
+      float* row = Row(y);
+      if (y < written.y0 || y >= written.y1) {
+        std::fill(row - pad, row - pad + stride_, fill);
+      } else {
+        std::fill(row - pad, row + written.x0, fill);
+        std::fill(row + written.x1, row - pad + stride_, fill);
+      }
+    }
   }
   float* Row(int y) { return data_ + static_cast<size_t>(y + pad_) * stride_ + pad_; }
   int stride() const { return stride_; }
@@ -199,8 +210,9 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   const int radius = std::max(0, smoothing_radius_);
   const float ratio = static_cast<float>(max_depth_jump_ratio_);
   const int min_width = 2 * r + kLanes;  // room for one vector of the first pass
-  Plane px(0, w, h, radius, min_width), py(1, w, h, radius, min_width),
-      pz(2, w, h, radius, min_width);
+  const Rect whole{0, 0, w, h};          // the image: written by the copy and by both box passes
+  Plane px(0, w, h, radius, min_width, 0.f, whole), py(1, w, h, radius, min_width, 0.f, whole),
+      pz(2, w, h, radius, min_width, 0.f, whole);
   for (int y = 0; y < h; ++y) {
     const Eigen::Vector3f* p = cloud->points_C.data() + static_cast<size_t>(y) * w;
     float *X = px.Row(y), *Y = py.Row(y), *Z = pz.Row(y);
@@ -208,9 +220,11 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   // Without smoothing these planes are the result: NaN where no normal is made.
   const float unset = radius > 0 ? 0.f : kNan;
-  Plane nx(3, w, h, radius, min_width, unset), ny(4, w, h, radius, min_width, unset),
-      nz(5, w, h, radius, min_width, unset);
-  Plane z_of(6, w, h, radius, min_width, kNan);
+  // The first pass writes rows and columns r..size-r-1.
+  const Rect inner{r, r, w - r, h - r};
+  Plane nx(3, w, h, radius, min_width, unset, inner), ny(4, w, h, radius, min_width, unset, inner),
+      nz(5, w, h, radius, min_width, unset, inner);
+  Plane z_of(6, w, h, radius, min_width, kNan, inner);
   for (int y = r; y < h - r; ++y) {
     if ((y & 31) == 0 && context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
     FirstPassRow(px.Row(y), py.Row(y), pz.Row(y), w, r, px.stride(), ratio, nx.Row(y), ny.Row(y),
@@ -223,9 +237,9 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   if (radius > 0) {
     // Along rows into t*, then along columns back into n*. The column pass skips neighbours by
     // the depth of the row pass's valid normals.
-    Plane tx(7, w, h, radius, min_width), ty(8, w, h, radius, min_width),
-        tz(9, w, h, radius, min_width);
-    Plane tz_of(10, w, h, radius, min_width, kNan);
+    Plane tx(7, w, h, radius, min_width, 0.f, whole), ty(8, w, h, radius, min_width, 0.f, whole),
+        tz(9, w, h, radius, min_width, 0.f, whole);
+    Plane tz_of(10, w, h, radius, min_width, kNan, whole);
     for (int y = 0; y < h; ++y) {
       BoxRow(nx.Row(y), ny.Row(y), nz.Row(y), z_of.Row(y), w, radius, 1, ratio, tx.Row(y),
              ty.Row(y), tz.Row(y), pz.Row(y), tz_of.Row(y));
