@@ -8,6 +8,7 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "annotators/common/convex_polygon.h"
 #include "annotators/common/union_find.h"
 #include "annotators/segmentation/object_tops.h"
 #include "engine/cas/annotations.h"
@@ -150,11 +151,10 @@ std::vector<cv::Point2f> HullInPlane(const std::vector<Eigen::Vector3f>& points,
   const Eigen::Vector3f seed =
       std::abs(n.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
   const Eigen::Vector3f u = n.cross(seed).normalized(), v = n.cross(u);
-  std::vector<cv::Point2f> uv, hull;
+  std::vector<cv::Point2f> uv;
   uv.reserve(points.size());
   for (const auto& p : points) uv.emplace_back(u.dot(p), v.dot(p));
-  cv::convexHull(uv, hull, /*clockwise=*/false);
-  return hull;
+  return ConvexHullOf(uv);
 }
 
 // Distance between two convex polygons: 0 when they overlap, else the nearest vertex-to-outline
@@ -191,14 +191,12 @@ bool GapIsOccluded(const PlaneFit& plane, const std::vector<Sample>& samples, fl
   for (const auto& q : joint) {
     u0 = std::min(u0, q.x), v0 = std::min(v0, q.y), u1 = std::max(u1, q.x), v1 = std::max(v1, q.y);
   }
+  const ConvexPolygon in_joint(joint), in_a(a), in_b(b);
   size_t in_gap = 0, below = 0;
   for (const Sample& s : samples) {
     const cv::Point2f q(u.dot(s.p_C), v.dot(s.p_C));
     if (q.x < u0 || q.y < v0 || q.x > u1 || q.y > v1) continue;
-    if (cv::pointPolygonTest(joint, q, false) < 0 || cv::pointPolygonTest(a, q, false) >= 0 ||
-        cv::pointPolygonTest(b, q, false) >= 0) {
-      continue;
-    }
+    if (!in_joint.InsideOrOn(q) || in_a.InsideOrOn(q) || in_b.InsideOrOn(q)) continue;
     ++in_gap;
     if (n.dot(s.p_C) + plane.offset_m < -below_m) ++below;
   }
@@ -398,8 +396,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       const Eigen::Vector2f q = plane.PlaneCoordinates(p);
       uv.emplace_back(q.x(), q.y());
     }
-    std::vector<cv::Point2f> hull;
-    cv::convexHull(uv, hull, /*clockwise=*/false);
+    const std::vector<cv::Point2f> hull = ConvexHullOf(uv);
     if (cv::contourArea(hull) < min_area_m2_) continue;
     for (const auto& q : hull) plane.hull_uv_m.emplace_back(q.x, q.y);
     support_of_root[root] = static_cast<int>(planes.size());

@@ -1,6 +1,8 @@
 # Tests of annotators/, one target per group.
 sherlock_test(preprocessing_test SOURCES preprocessing/organized_normals_test.cc
               LIBS sherlock::annotators)
+sherlock_test(convex_polygon_test SOURCES common/convex_polygon_test.cc
+              LIBS sherlock::annotators opencv_core opencv_imgproc)
 sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
               LIBS sherlock::annotators)
 sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
