@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -34,16 +35,7 @@ Hsv ToHsv(const Rgb8& p) {
   return {h, mx > 0.f ? d / mx : 0.f, mx};
 }
 
-std::vector<std::string> Domain() {
-  std::vector<std::string> out;
-  for (auto w : ColorAnnotator::kWords) out.emplace_back(w);
-  return out;
-}
-
-}  // namespace
-
-int ColorAnnotator::WordOf(const Rgb8& pixel) {
-  const Hsv c = ToHsv(pixel);
+int WordOfHsv(const Hsv& c) {
   if (c.v < 0.2f) return 9;                                        // black
   if (c.s < 0.2f) return c.v > 0.75f ? 7 : 8;                      // white : grey
   if (c.h_deg >= 10.f && c.h_deg < 45.f && c.v < 0.6f) return 10;  // brown
@@ -55,6 +47,16 @@ int ColorAnnotator::WordOf(const Rgb8& pixel) {
   if (c.h_deg < 260.f) return 5;
   return 6;
 }
+
+std::vector<std::string> Domain() {
+  std::vector<std::string> out;
+  for (auto w : ColorAnnotator::kWords) out.emplace_back(w);
+  return out;
+}
+
+}  // namespace
+
+int ColorAnnotator::WordOf(const Rgb8& pixel) { return WordOfHsv(ToHsv(pixel)); }
 
 const AnnotatorDescriptor& ColorAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
@@ -78,19 +80,32 @@ ColorAnnotator::ColorAnnotator(const ParameterMap& params)
 Eigen::Vector3f ColorAnnotator::WhiteBalanceGains(const RgbImage& rgb) {
   // White patch: the brightest 3% of a sample of pixels is taken for white when its tint is mild
   // (a warm lamp, a camera's auto white balance); a saturated bright patch is a coloured object.
-  std::vector<std::pair<int, int>> luminance;  // (r + g + b, index)
-  for (size_t i = 0; i < rgb.size(); i += 7) {
+  // The brightest are those of the highest r + g + b, ties going to the later pixel; found from
+  // a histogram of r + g + b instead of selecting among the samples (a third of Color's time).
+  constexpr size_t kEvery = 7;
+  std::array<int, 3 * 255 + 1> count{};
+  size_t samples = 0;
+  for (size_t i = 0; i < rgb.size(); i += kEvery, ++samples) {
     const Rgb8& p = rgb[i];
-    luminance.emplace_back(p.r + p.g + p.b, static_cast<int>(i));
+    ++count[p.r + p.g + p.b];
   }
-  if (luminance.empty()) return Eigen::Vector3f::Ones();
-  const size_t top = std::max<size_t>(1, luminance.size() * 3 / 100);
-  std::nth_element(luminance.begin(), luminance.begin() + top, luminance.end(), std::greater<>());
-  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-  for (size_t k = 0; k < top; ++k) {
-    const Rgb8& p = rgb[luminance[k].second];
-    mean += Eigen::Vector3f(p.r, p.g, p.b);
+  if (samples == 0) return Eigen::Vector3f::Ones();
+  const size_t top = std::max<size_t>(1, samples * 3 / 100);
+  int threshold = 3 * 255;  // all brighter ones are taken, and the latest of this one
+  size_t brighter = 0;
+  while (brighter + static_cast<size_t>(count[threshold]) < top) brighter += count[threshold--];
+  size_t at_threshold = top - brighter;
+  // Channel sums are whole numbers far below 2^24: exact in any order, as float sums were.
+  int64_t sum[3] = {0, 0, 0};
+  for (size_t k = samples; k-- > 0;) {
+    const Rgb8& p = rgb[k * kEvery];
+    const int lum = p.r + p.g + p.b;
+    if (lum < threshold || (lum == threshold && at_threshold == 0)) continue;
+    if (lum == threshold) --at_threshold;
+    sum[0] += p.r, sum[1] += p.g, sum[2] += p.b;
   }
+  Eigen::Vector3f mean(static_cast<float>(sum[0]), static_cast<float>(sum[1]),
+                       static_cast<float>(sum[2]));
   mean /= static_cast<float>(top);
   const float mx = mean.maxCoeff(), mn = mean.minCoeff();
   if (mx <= 0.f || (mx - mn) / mx > 0.3f) return Eigen::Vector3f::Ones();
@@ -102,11 +117,14 @@ Status ColorAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto rgb = cas.View<RgbImage>(kRgbView);
   if (rgb == nullptr) return FailedPrecondition("Color: no rgb view");
   const Eigen::Vector3f gains = white_balance_ ? WhiteBalanceGains(*rgb) : Eigen::Vector3f::Ones();
-  auto balanced = [&](const Rgb8& p) {
-    return Rgb8{static_cast<uint8_t>(std::min(255.f, p.r * gains.x())),
-                static_cast<uint8_t>(std::min(255.f, p.g * gains.y())),
-                static_cast<uint8_t>(std::min(255.f, p.b * gains.z()))};
-  };
+  // The balanced value of each channel value, looked up instead of computed per pixel.
+  std::array<uint8_t, 256> gain_r, gain_g, gain_b;
+  for (int v = 0; v < 256; ++v) {
+    gain_r[v] = static_cast<uint8_t>(std::min(255.f, static_cast<float>(v) * gains.x()));
+    gain_g[v] = static_cast<uint8_t>(std::min(255.f, static_cast<float>(v) * gains.y()));
+    gain_b[v] = static_cast<uint8_t>(std::min(255.f, static_cast<float>(v) * gains.z()));
+  }
+  auto balanced = [&](const Rgb8& p) { return Rgb8{gain_r[p.r], gain_g[p.g], gain_b[p.b]}; };
   for (Hypothesis& hyp : cas.hypotheses()) {
     if (context.ShouldStop()) return Cancelled("Color: told to stop");
     std::array<double, kWords.size()> counts{};
@@ -114,8 +132,8 @@ Status ColorAnnotator::Process(Cas& cas, const RunContext& context) {
     for (int32_t i : hyp.pixels()) {
       if (i < 0 || static_cast<size_t>(i) >= rgb->size()) continue;
       const Rgb8 p = balanced((*rgb)[i]);
-      counts[WordOf(p)] += 1.0;
       const Hsv c = ToHsv(p);
+      counts[WordOfHsv(c)] += 1.0;
       const int hb = std::min(kHueBins - 1, static_cast<int>(c.h_deg / 360.f * kHueBins));
       const int sb = std::min(kSatBins - 1, static_cast<int>(c.s * kSatBins));
       const int vb = std::min(kValBins - 1, static_cast<int>(c.v * kValBins));

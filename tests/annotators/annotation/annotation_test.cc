@@ -3,8 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "annotators/annotation/color_annotator.h"
 #include "annotators/annotation/geometry_annotator.h"
@@ -42,6 +46,48 @@ TEST(ColorAnnotator, WhiteBalanceTurnsATintedWhiteGrey) {
   EXPECT_NEAR(230 * gains.x(), 170 * gains.z(), 1.0);
   RgbImage red(64, 48, Rgb8{220, 30, 30});  // a saturated bright patch is an object, not white
   EXPECT_EQ(ColorAnnotator::WhiteBalanceGains(red), Eigen::Vector3f::Ones());
+}
+
+// WhiteBalanceGains picks the brightest 3% of every 7th pixel from a histogram of r + g + b; the
+// gains are bit for bit those of selecting the (r + g + b, index) pairs with nth_element, ties
+// going to later pixels, on images full of equal brightnesses of different tints.
+TEST(ColorAnnotator, WhiteBalanceGainsEqualAnExactSelectionOfTheBrightest) {
+  auto reference = [](const RgbImage& rgb) {
+    std::vector<std::pair<int, int>> luminance;
+    for (size_t i = 0; i < rgb.size(); i += 7) {
+      luminance.emplace_back(rgb[i].r + rgb[i].g + rgb[i].b, static_cast<int>(i));
+    }
+    const size_t top = std::max<size_t>(1, luminance.size() * 3 / 100);
+    std::nth_element(luminance.begin(), luminance.begin() + top, luminance.end(), std::greater<>());
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (size_t k = 0; k < top; ++k) {
+      const Rgb8& p = rgb[luminance[k].second];
+      mean += Eigen::Vector3f(p.r, p.g, p.b);
+    }
+    mean /= static_cast<float>(top);
+    const float mx = mean.maxCoeff(), mn = mean.minCoeff();
+    if (mx <= 0.f || (mx - mn) / mx > 0.3f) return Eigen::Vector3f::Ones().eval();
+    return Eigen::Vector3f(mx / std::max(1.f, mean.x()), mx / std::max(1.f, mean.y()),
+                           mx / std::max(1.f, mean.z()));
+  };
+  std::mt19937 rng(11);
+  int tinted = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    RgbImage image(97 + trial, 61, Rgb8{0, 0, 0});
+    std::uniform_int_distribution<int> level(150 + 3 * trial, 160 + 3 * trial), tint(-25, 25);
+    for (size_t i = 0; i < image.size(); ++i) {
+      // Few brightness levels, so the 3% cut falls inside a run of equal r + g + b.
+      const int v = level(rng), t = tint(rng);
+      image[i] = Rgb8{static_cast<uint8_t>(v + t), static_cast<uint8_t>(v),
+                      static_cast<uint8_t>(std::clamp(v - t + trial, 0, 255))};
+    }
+    const Eigen::Vector3f gains = ColorAnnotator::WhiteBalanceGains(image);
+    EXPECT_EQ(gains, reference(image)) << "trial " << trial;
+    tinted += gains != Eigen::Vector3f::Ones();
+  }
+  EXPECT_GT(tinted, 10);  // the gains were computed, not given up on
+  RgbImage tiny(3, 1, Rgb8{200, 190, 180});
+  EXPECT_EQ(ColorAnnotator::WhiteBalanceGains(tiny), reference(tiny));
 }
 
 TEST(ShapeAnnotator, CircleExplainsAnArcAndLinesExplainAnL) {
