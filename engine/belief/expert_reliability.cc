@@ -100,9 +100,33 @@ void ExpertReliabilities::Accumulate(const ExpertVote& vote, FusedAttribute* att
   }
   for (const std::string& truth : candidates) attribute->log_evidence.try_emplace(truth, least);
   for (const std::string& truth : candidates) {
-    attribute->log_evidence[truth] += LogLikelihood(vote.type, vote.source, vote.value, truth);
+    attribute->log_evidence[truth] += VoteLogLikelihood(vote, truth);
   }
   Decide(vote.type, attribute);
+}
+
+bool ExpertReliabilities::Learned(const std::string& type, const std::string& source) const {
+  auto type_it = counts_.find(type);
+  return type_it != counts_.end() && type_it->second.count(source) != 0;
+}
+
+double ExpertReliabilities::VoteLogLikelihood(const ExpertVote& vote,
+                                              const std::string& truth) const {
+  // A learned table was counted from the expert's votes of every confidence: it already says
+  // how far its words hold, and weighting by confidence again would count the doubt twice.
+  if (Learned(vote.type, vote.source)) {
+    return LogLikelihood(vote.type, vote.source, vote.value, truth);
+  }
+  // Without one (a classifier, an expert added later) the vote's own confidence is all there is:
+  // with that probability the expert's word is evidence at the default accuracy, else it says
+  // nothing (every word alike). A vote of confidence 1 weighs as before; one of 0 not at all.
+  auto domain_it = domain_.find(vote.type);
+  const double words = std::max<double>(
+      2.0, domain_it == domain_.end() ? 2.0 : static_cast<double>(domain_it->second.size()));
+  const double c = std::clamp(vote.confidence, 0.0, 1.0);
+  const double informed =
+      vote.value == truth ? default_accuracy_ : (1.0 - default_accuracy_) / (words - 1.0);
+  return std::max(kMinLogLikelihood, std::log(c * informed + (1.0 - c) / words));
 }
 
 double ExpertReliabilities::LogPrior(const std::string& type, const std::string& truth) const {

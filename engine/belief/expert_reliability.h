@@ -45,6 +45,13 @@ class ExpertReliabilities {
   /// learning data never had, like "white", can still win).
   double LogPrior(const std::string& type, const std::string& truth) const;
 
+  /// log P(`vote` | truth is `truth`): the learned table's likelihood when the vote's source has
+  /// one; otherwise the default accuracy, weighted by the vote's own confidence (a classifier's
+  /// probability): confidence c mixes it with an uninformative vote, c * P + (1 - c) / words.
+  double VoteLogLikelihood(const ExpertVote& vote, const std::string& truth) const;
+  /// True when `source` has a learned table for `type`.
+  bool Learned(const std::string& type, const std::string& source) const;
+
   /// Adds the evidence of `vote` to `attribute` and recomputes its value and confidence.
   void Accumulate(const ExpertVote& vote, FusedAttribute* attribute) const;
   /// The value and confidence of `attribute` (of annotation type `type`) from its accumulated

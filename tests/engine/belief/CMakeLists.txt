@@ -16,3 +16,5 @@ sherlock_test(paper_episodes_test SOURCES paper_episodes_test.cc
 # (config/reliabilities.yaml, learned by `sherlock fusion --learn` on seeds 1-8).
 sherlock_test(fusion_episodes_test SOURCES fusion_episodes_test.cc
               LIBS sherlock::belief sherlock::annotators LABELS slow)
+# Classifier votes fused by their confidence with the other experts' class evidence (issue 9).
+sherlock_test(classifier_fusion_test SOURCES classifier_fusion_test.cc LIBS sherlock::belief)
