@@ -103,8 +103,26 @@ std::optional<AnswerAnnotation> ExpertAnswer(const std::string& keyword,
   return std::nullopt;
 }
 
+std::optional<AnswerAnnotation> PartAnswer(const std::string& keyword, const Cas& run,
+                                           const Eigen::Isometry3d& X_WC) {
+  const Pose* best = nullptr;
+  for (const Hypothesis& h : run.hypotheses()) {
+    const Detection* part = From<Detection>(h, "CapDetector");
+    const Pose* pose = From<Pose>(h, "CapDetector");
+    if (part == nullptr || pose == nullptr || part->name != keyword) continue;
+    if (best == nullptr || pose->confidence > best->confidence) best = pose;
+  }
+  if (best == nullptr) return std::nullopt;
+  const Eigen::Isometry3d X_WO = best->has_world ? best->X_WO : X_WC * best->X_CO;
+  return AnswerAnnotation{keyword,
+                          "(center " + Triple(X_WO.translation()).substr(1) + " (axis " +
+                              Triple(X_WO.linear() * Eigen::Vector3d::UnitZ()).substr(1),
+                          best->confidence};
+}
+
 bool OnlyExpertsAnswer(const std::string& keyword) {
-  for (const char* k : {"opening", "grasp-points", "handle", "keypoints", "sift", "vfh"}) {
+  for (const char* k :
+       {"opening", "grasp-points", "handle", "keypoints", "sift", "vfh", "cap", "lid"}) {
     if (keyword == k) return true;
   }
   return false;

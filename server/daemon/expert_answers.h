@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/cas/cas.h"
 #include "engine/cas/hypothesis.h"
 #include "server/service/query_handler.h"
 
@@ -22,6 +23,12 @@ namespace sherlock {
 std::optional<AnswerAnnotation> ExpertAnswer(const std::string& keyword,
                                              const Hypothesis& hypothesis,
                                              const Eigen::Isometry3d& X_WC);
+
+/// :cap or :lid (`keyword`) of the inspected object: the part hypotheses CapDetector added to the
+/// run's Cas (the inspected object is its hypothesis 0), "(center x y z) (axis x y z)" of the most
+/// confident, world frame. Nullopt when it found none.
+std::optional<AnswerAnnotation> PartAnswer(const std::string& keyword, const Cas& run,
+                                           const Eigen::Isometry3d& X_WC);
 
 /// Keywords only an expert answers (no belief-state fallback): their expert ran and found
 /// nothing, so the answer says "none" at confidence 0.

@@ -116,7 +116,9 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
   }
   for (const auto& k : inspect.keywords) {
     if (measured != nullptr) {
-      if (auto value = ExpertAnswer(k.name, *measured, X_WC)) {
+      const bool part = k.name == "cap" || k.name == "lid";
+      if (auto value = part ? PartAnswer(k.name, *measured_cas, X_WC)
+                            : ExpertAnswer(k.name, *measured, X_WC)) {
         answer->inspected.push_back(*value);
         continue;
       }

@@ -41,3 +41,7 @@ add_dependencies(cli_help_test sherlock ${server_targets})
 sherlock_test(replay_world_test SOURCES daemon_process.cc test_client.cc replay_world_test.cc
               LIBS sherlock::client sherlock::engine LABELS integration)
 add_dependencies(replay_world_test sherlockd sherlock sherlock-record sherlock-replay)
+# inspect runs the experts its plan names, on built-in scenes through sherlockd (issue 9).
+sherlock_test(inspect_experts_test SOURCES daemon_process.cc test_client.cc inspect_experts_test.cc
+              LIBS sherlock::client sherlock::base LABELS integration)
+add_dependencies(inspect_experts_test sherlockd)
