@@ -23,8 +23,29 @@ constexpr double kCounterHalfX = 0.8, kCounterY0 = -0.05, kCounterY1 = 0.65, kCo
 constexpr const char* kColors[] = {"red",    "green", "blue",    "yellow",
                                    "orange", "cyan",  "magenta", "brown"};
 
+// The sideboard beside the counter's right end: 0.5 x 0.6 m, top at 0.75 m, centred at
+// (1.1, 0.35). Kitchen things stand on it that no pick and place of the episode touches; the head
+// sees it at the right end of every pan.
+constexpr double kSideboardX = 1.1, kSideboardY = 0.35, kSideboardTop = 0.75;
+constexpr double kSideboardHalfX = 0.25, kSideboardHalfY = 0.3;
+
 // Where a belief object and a true object count as the same, metres (objects stand 0.16 m apart).
 constexpr double kScoreRadius_m = 0.1;
+
+// The scene objects that stand, at the end, in one of `options`' regions named `task_regions`:
+// the objects of the task (all of them when no task regions are given).
+std::vector<char> InTask(const Scene& scene, const BeliefStateOptions& options,
+                         const std::vector<std::string>& task_regions) {
+  std::vector<char> in_task(scene.objects.size(), task_regions.empty() ? 1 : 0);
+  for (size_t t = 0; t < scene.objects.size(); ++t) {
+    for (const MapRegion& region : options.regions) {
+      const bool task =
+          std::find(task_regions.begin(), task_regions.end(), region.name) != task_regions.end();
+      if (task && region.Contains(scene.objects[t].X_WO.translation())) in_task[t] = 1;
+    }
+  }
+  return in_task;
+}
 
 std::string At(const Eigen::Vector3d& p) {
   char text[64];
@@ -35,7 +56,10 @@ std::string At(const Eigen::Vector3d& p) {
 // Ground truth enters only here, after the run. One to one: each true object is matched to at
 // most one confirmed belief object and each belief object to at most one true object, nearest
 // pairs first (a duplicate next to a true object is spurious, not a second hit).
-void ScoreAgainstTruth(const Scene& scene, const WorldSnapshot& snapshot, EpisodeOutcome* out) {
+// Objects outside the task's regions are no true objects of the episode: a belief object at one
+// of them is spurious, and named so.
+void ScoreAgainstTruth(const Scene& scene, const std::vector<char>& in_task,
+                       const WorldSnapshot& snapshot, EpisodeOutcome* out) {
   const auto believed = snapshot.Confirmed();
   std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, true, believed)
   for (size_t t = 0; t < scene.objects.size(); ++t) {
@@ -49,20 +73,28 @@ void ScoreAgainstTruth(const Scene& scene, const WorldSnapshot& snapshot, Episod
   }
   std::sort(pairs.begin(), pairs.end());
   std::vector<char> true_used(scene.objects.size(), 0), believed_used(believed.size(), 0);
+  std::vector<std::string> at_object(believed.size());  // an object outside the task's regions
   for (const auto& [distance, t, b] : pairs) {
     if (true_used[t] || believed_used[b]) continue;
     true_used[t] = believed_used[b] = 1;
-    ++out->matched_one_to_one;
+    if (in_task[t]) {
+      ++out->matched_one_to_one;
+    } else {
+      believed_used[b] = 0;
+      at_object[b] = " (" + scene.objects[t].id + ", outside the task's regions)";
+      ++out->outside_task_believed;
+    }
   }
   for (size_t t = 0; t < scene.objects.size(); ++t) {
-    if (!true_used[t]) {
+    if (!true_used[t] && in_task[t]) {
       out->lost.push_back(scene.objects[t].id + " at " + At(scene.objects[t].X_WO.translation()));
     }
   }
   for (size_t b = 0; b < believed.size(); ++b) {
     if (believed_used[b]) continue;
     out->spurious.push_back(believed[b]->id + " at " + At(believed[b]->position_W) + ", " +
-                            std::to_string(believed[b]->observations) + " observations");
+                            std::to_string(believed[b]->observations) + " observations" +
+                            at_object[b]);
   }
 }
 
@@ -81,8 +113,18 @@ std::vector<MapRegion> PaperEpisodeRegions() {
   counter.relation = "on";
   counter.min_W = {-kCounterHalfX, kCounterY0, kCounterTop - 0.02};
   counter.max_W = {kCounterHalfX, kCounterY1, kCounterTop + 0.22};  // a held object is above it
-  return {counter};
+  MapRegion sideboard;
+  sideboard.name = "sideboard_top";
+  sideboard.category = "CounterTop";
+  sideboard.relation = "on";
+  sideboard.min_W = {kSideboardX - kSideboardHalfX, kSideboardY - kSideboardHalfY,
+                     kSideboardTop - 0.02};
+  sideboard.max_W = {kSideboardX + kSideboardHalfX, kSideboardY + kSideboardHalfY,
+                     kSideboardTop + 0.4};
+  return {counter, sideboard};
 }
+
+std::vector<std::string> PaperEpisodeTaskRegions() { return {"counter_top"}; }
 
 Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed, double rate_hz) {
   std::mt19937 rng(static_cast<uint32_t>(seed));
@@ -128,12 +170,18 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
       taken[best] = 1;
     }
   }
-  const double duration_s = 6.0 + 2.0 * spec.tasks;
+  // The head pans for 6 s plus 2 s per task, then rests 2 s over the counter while the robot
+  // finishes: a still, unchanged stretch, what the static-scene filter skips.
+  const double pans_s = 6.0 + 2.0 * spec.tasks;
+  const double duration_s = pans_s + 2.0;
   std::ostringstream y;
   y << "name: paper-episode-" << spec.objects << "\nseed: " << seed << "\n"
     << "camera: {position: [0.0, -0.75, 1.6], look_at: [0.0, 0.3, 0.85]}\n"
     << "supports:\n  - {id: counter, kind: table, color: white, center: [0.0, 0.3],"
-    << " size: [1.6, 0.7], height: 0.85}\nobjects:\n";
+    << " size: [1.6, 0.7], height: 0.85}\n"
+    << "  - {id: sideboard, kind: table, color: white, center: [" << kSideboardX << ", "
+    << kSideboardY << "], size: [" << 2 * kSideboardHalfX << ", " << 2 * kSideboardHalfY
+    << "], height: " << kSideboardTop << "}\nobjects:\n";
   for (int i = 0; i < spec.objects; ++i) {
     const char* color = kColors[(i + seed) % std::size(kColors)];
     const double w = 0.06 + 0.04 * unit(rng), d = 0.06 + 0.03 * unit(rng);
@@ -148,6 +196,19 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
         << "], yaw_deg: " << static_cast<int>(unit(rng) * 40 - 20) << "}\n";
     }
   }
+  // The kitchen beyond the task: a kettle, a toaster and a jar on the sideboard, in view at the
+  // right end of the pans and outside the region of interest of every pick and place (source and
+  // destination are the counter). Their colours follow the seed; a stream of their own keeps the
+  // counter's layout what it was before they were added.
+  const char* kitchen_colors[] = {kColors[(seed + 3) % std::size(kColors)],
+                                  kColors[(seed + 5) % std::size(kColors)], "grey"};
+  y << "  - {id: k0, class: Kettle, kind: cylinder, color: " << kitchen_colors[0]
+    << ", diameter: 0.15, height: 0.22, at: [" << kSideboardX - 0.13 << ", 0.18], on: sideboard}\n"
+    << "  - {id: k1, class: Toaster, kind: box, color: " << kitchen_colors[1]
+    << ", size: [0.14, 0.22, 0.17], at: [" << kSideboardX + 0.07
+    << ", 0.38], yaw_deg: 0, on: sideboard}\n"
+    << "  - {id: k2, class: Jar, kind: cylinder, color: " << kitchen_colors[2]
+    << ", diameter: 0.1, height: 0.14, at: [" << kSideboardX - 0.13 << ", 0.52], on: sideboard}\n";
   y << "episode:\n  rate_hz: " << rate_hz << "\n  duration_s: " << duration_s
     << "\n  exposure_s: 0.04\n  trajectory:\n";
   // The head pans between the counter's ends; every pan ends with a fast move (0.2 s).
@@ -155,7 +216,7 @@ Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed,
   double t = 0.0;
   int side = 1;
   y << "    - {t: 0.0, position: [0.0, -0.75, 1.6], look_at: [0.0, 0.3, 0.85]}\n";
-  while (t + 2.0 <= duration_s) {
+  while (t + 2.0 <= pans_s) {
     y << "    - {t: " << t + 1.8 << ", position: [0.0, -0.75, 1.6], look_at: [" << side * pan * 0.3
       << ", 0.3, 0.85]}\n";
     y << "    - {t: " << t + 2.0 << ", position: [0.0, -0.75, 1.6], look_at: [" << side * pan
@@ -201,10 +262,14 @@ void TraceFrame(const Cas& cas, const UpdateReport& report, std::vector<std::str
 
 Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
                                   const BeliefStateOptions& options,
+                                  const std::vector<std::string>& task_regions,
                                   std::vector<std::string>* trace) {
   auto opened = BeliefState::Open(options);
   if (!opened.ok()) return opened.status();
   BeliefState& belief = **opened;
+  // The pick and place narrows the region of interest to its source and destination, as the
+  // daemon does when a task starts.
+  if (Status narrowed = belief.SetActiveRegions(task_regions); !narrowed.ok()) return narrowed;
   EpisodeSource source(scene);
   Executor executor;
   EpisodeOutcome outcome;
@@ -222,13 +287,28 @@ Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
     if (!report.ok()) return report.FirstError().WithContext(scene.name);
     ++outcome.frames;
     const UpdateReport update = belief.Update(cas);
-    if (update.verdict == FrameVerdict::kUse) ++outcome.frames_used;
+    switch (update.verdict) {
+      case FrameVerdict::kUse:
+        ++outcome.frames_used;
+        break;
+      case FrameVerdict::kBlurred:
+        ++outcome.frames_blurred;
+        break;
+      case FrameVerdict::kCameraMoving:
+        ++outcome.frames_camera_moving;
+        break;
+      case FrameVerdict::kStaticScene:
+        ++outcome.frames_static;
+        break;
+    }
+    outcome.observations_outside_region += update.outside_region;
     if (trace != nullptr) TraceFrame(cas, update, trace);
   }
   const auto snapshot = belief.Snapshot();
   outcome.believed_objects = snapshot->CountConfirmed();
-  outcome.true_objects = static_cast<int>(source.scene().objects.size());
-  ScoreAgainstTruth(source.scene(), *snapshot, &outcome);
+  const std::vector<char> in_task = InTask(source.scene(), options, task_regions);
+  outcome.true_objects = static_cast<int>(std::count(in_task.begin(), in_task.end(), 1));
+  ScoreAgainstTruth(source.scene(), in_task, *snapshot, &outcome);
   if (trace != nullptr) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
       trace->push_back("truth " + scene.objects[i].id + " from " +

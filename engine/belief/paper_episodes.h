@@ -35,15 +35,26 @@ const std::vector<PaperEpisodeSpec>& PaperEpisodes();
 /// played at `rate_hz`.
 Result<Scene> MakePaperEpisodeScene(const PaperEpisodeSpec& spec, uint64_t seed, double rate_hz);
 
-/// The semantic map of the episode scenes: the counter top.
+/// The semantic map of the episode scenes: the counter top and the sideboard beside it.
 std::vector<MapRegion> PaperEpisodeRegions();
+
+/// The regions of the episodes' pick-and-place tasks (source and destination): the counter top.
+/// The sideboard's kitchen things (a kettle, a toaster, a jar) are outside them: no true objects
+/// of the episode, and what the region-of-interest filter keeps out of the belief state.
+std::vector<std::string> PaperEpisodeTaskRegions();
 
 /// What one run of an episode left in the belief state.
 struct EpisodeOutcome {
-  int true_objects = 0;
+  int true_objects = 0;      // scene objects in the task's regions at the end
   int believed_objects = 0;  // confirmed objects at the end
   int frames = 0;
   int frames_used = 0;
+  /// Frames each filter dropped, and observations the region of interest dropped: the episode
+  /// holds what every filter is for.
+  int frames_blurred = 0;
+  int frames_camera_moving = 0;
+  int frames_static = 0;
+  int observations_outside_region = 0;
   int ids_kept_through_moves = 0;  // moved objects whose belief object followed them
   /// True objects matched one to one to a confirmed belief object within 0.1 m of where the
   /// object finally is: the episode is exact when this equals both counts.
@@ -53,14 +64,21 @@ struct EpisodeOutcome {
   /// 12 observations"), duplicates of a matched object included.
   std::vector<std::string> lost;
   std::vector<std::string> spurious;
+  /// Spurious belief objects that stand at an object outside the task's regions (counted in
+  /// `spurious` too): what the region of interest keeps out.
+  int outside_task_believed = 0;
 };
 
 /// Plays `scene` through `pipeline` (the continuous pipeline) into a fresh belief state with
-/// `options`. Ground truth is read only after the run, to score it. With `trace`, one line per
-/// frame (time, verdict) and per observation (position, lowest point, votes, the object it went
-/// to), then the true objects' first and last places: to find where a spurious object came from.
+/// `options`, its region of interest narrowed to `task_regions` (names of options.regions; empty:
+/// every region). Ground truth is read only after the run, to score it: the true objects are the
+/// scene's objects in `task_regions` at the end (all of them when it is empty). With `trace`, one
+/// line per frame (time, verdict) and per observation (position, lowest point, votes, the object it
+/// went to), then the true objects' first and last places: to find where a spurious object came
+/// from.
 Result<EpisodeOutcome> RunEpisode(const Scene& scene, const Pipeline& pipeline,
                                   const BeliefStateOptions& options,
+                                  const std::vector<std::string>& task_regions,
                                   std::vector<std::string>* trace = nullptr);
 
 }  // namespace sherlock

@@ -68,8 +68,10 @@ int main(int argc, char** argv) {
     off.filters.region_of_interest = false;
     std::vector<std::string> trace_off, trace_on;
     const bool tracing = !trace_path.empty();
-    auto with_off = RunEpisode(*scene, *pipeline, off, tracing ? &trace_off : nullptr);
-    auto with_on = RunEpisode(*scene, *pipeline, on, tracing ? &trace_on : nullptr);
+    auto with_off = RunEpisode(*scene, *pipeline, off, PaperEpisodeTaskRegions(),
+                               tracing ? &trace_off : nullptr);
+    auto with_on =
+        RunEpisode(*scene, *pipeline, on, PaperEpisodeTaskRegions(), tracing ? &trace_on : nullptr);
     if (!with_off.ok() || !with_on.ok()) {
       std::fprintf(stderr, "sherlock episodes: %s\n",
                    (with_off.ok() ? with_on.status() : with_off.status()).ToString().c_str());
@@ -102,11 +104,15 @@ int main(int argc, char** argv) {
     // one to a belief object and no belief object left over.
     exact += with_on->matched_one_to_one == with_on->true_objects &&
              with_on->believed_objects == with_on->true_objects;
-    std::printf("%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d %-10d (%d of %d frames used)\n",
-                episode.objects, episode.tasks, with_on->frames, episode.robosherlock_filters_off,
-                episode.robosherlock_filters_on, with_off->believed_objects,
-                with_on->believed_objects, with_on->matched_one_to_one, with_on->frames_used,
-                with_on->frames);
+    std::printf(
+        "%-8d %-6d %-6d | %-13d %-13d | %-13d %-13d %-10d (on: %d of %d frames used, %d blurred, "
+        "%d moving, %d static, %d observations outside the region; off: %zu spurious, %d of them "
+        "things beside the task)\n",
+        episode.objects, episode.tasks, with_on->frames, episode.robosherlock_filters_off,
+        episode.robosherlock_filters_on, with_off->believed_objects, with_on->believed_objects,
+        with_on->matched_one_to_one, with_on->frames_used, with_on->frames, with_on->frames_blurred,
+        with_on->frames_camera_moving, with_on->frames_static, with_on->observations_outside_region,
+        with_off->spurious.size(), with_off->outside_task_believed);
     std::fflush(stdout);
   }
   std::printf("filters on: exactly the true objects (one to one) in %d of %d episodes\n", exact,

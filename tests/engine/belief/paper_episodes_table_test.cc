@@ -30,21 +30,30 @@ TEST_P(PaperEpisodeTable, FiltersOnGiveTheTrueCountAndOffFewerSpuriousThanRoboSh
   off.filters.blur = off.filters.camera_motion = off.filters.static_scene = false;
   off.filters.region_of_interest = false;
 
-  auto with_on = RunEpisode(*scene, *pipeline, on);
+  auto with_on = RunEpisode(*scene, *pipeline, on, PaperEpisodeTaskRegions());
   ASSERT_TRUE(with_on.ok()) << with_on.status();
   EXPECT_EQ(with_on->true_objects, episode.objects);
   EXPECT_EQ(with_on->believed_objects, episode.objects);
   EXPECT_EQ(with_on->matched_one_to_one, episode.objects);
   EXPECT_TRUE(with_on->lost.empty()) << with_on->lost.front();
   EXPECT_TRUE(with_on->spurious.empty()) << with_on->spurious.front();
-  EXPECT_LT(with_on->frames_used, with_on->frames);  // blurred and moving frames were dropped
+  // The episode holds what each filter is for: blurred frames of the fast head moves, frames of
+  // the turning head, the still rest at the end, and the kitchen things on the sideboard beside
+  // the pick and place's region.
+  EXPECT_GT(with_on->frames_blurred + with_on->frames_camera_moving, 0);
+  EXPECT_GT(with_on->frames_static, 0);
+  EXPECT_GT(with_on->observations_outside_region, 0);
 
-  auto with_off = RunEpisode(*scene, *pipeline, off);
+  auto with_off = RunEpisode(*scene, *pipeline, off, PaperEpisodeTaskRegions());
   ASSERT_TRUE(with_off.ok()) << with_off.status();
-  EXPECT_GT(with_off->believed_objects, 0);
-  EXPECT_LT(with_off->believed_objects - episode.objects,
-            episode.robosherlock_filters_off - episode.objects);
+  // Spurious: believed beyond the true objects (one to one by place, so a lost object does not
+  // hide one). More than none, fewer than RoboSherlock's.
+  const int spurious = static_cast<int>(with_off->spurious.size());
+  EXPECT_GT(spurious, 0);
+  EXPECT_LT(spurious, episode.robosherlock_filters_off - episode.objects);
+  EXPECT_EQ(with_off->believed_objects, with_off->matched_one_to_one + spurious);
   EXPECT_EQ(with_off->frames_used, with_off->frames);  // nothing filtered
+  EXPECT_EQ(with_off->observations_outside_region, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(FourEpisodes, PaperEpisodeTable, testing::Values(0, 1, 2, 3),

@@ -22,7 +22,7 @@ TEST(PaperEpisodes, NineObjectsAtAReducedRateGiveTheTrueObjectsWithFilters) {
   ASSERT_TRUE(scene.ok()) << scene.status();
   BeliefStateOptions on;
   on.regions = PaperEpisodeRegions();
-  auto with_filters = RunEpisode(*scene, *pipeline, on);
+  auto with_filters = RunEpisode(*scene, *pipeline, on, PaperEpisodeTaskRegions());
   ASSERT_TRUE(with_filters.ok()) << with_filters.status();
   EXPECT_EQ(with_filters->true_objects, 9);
   EXPECT_EQ(with_filters->believed_objects, 9);
