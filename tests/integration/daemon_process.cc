@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -132,6 +133,14 @@ double TimeScale() {
 
 std::chrono::milliseconds Scaled(std::chrono::milliseconds wait) {
   return std::chrono::milliseconds(static_cast<std::int64_t>(wait.count() * TimeScale()));
+}
+
+std::string LoopConfig(double rate_hz) {
+  const auto budget =
+      std::min<std::int64_t>(Scaled(std::chrono::milliseconds(3000)).count(), 60000);
+  std::ostringstream lines;
+  lines << "rate_hz: " << rate_hz / TimeScale() << "\nannotator_timeout_ms: " << budget << "\n";
+  return lines.str();
 }
 
 }  // namespace sherlock::testing

@@ -56,4 +56,11 @@ double TimeScale();
 /// `wait` multiplied by TimeScale().
 std::chrono::milliseconds Scaled(std::chrono::milliseconds wait);
 
+/// The loop's lines of a daemon config ("rate_hz: ...\nannotator_timeout_ms: ...\n") for a test
+/// that waits for the daemon to perceive: `rate_hz` divided by TimeScale() and a 3 s annotator
+/// budget multiplied by it. A frame's budget is four periods (ContinuousLoop): at the release
+/// rate a sanitized daemon on a loaded machine overran it, its OrganizedClusters was disabled
+/// and no object was ever confirmed.
+std::string LoopConfig(double rate_hz);
+
 }  // namespace sherlock::testing

@@ -61,9 +61,9 @@ int Matching(const std::vector<client::WorldObject>& a, const std::vector<client
 
 TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
   // The camera: two rendered views of the still breakfast counter, played onto daemon A's
-  // Frame topic as a driver would, at twice the daemons' rate: each daemon takes every other
-  // frame, one view only, an unchanged scene that must still confirm what it shows (the
-  // static-scene filter once skipped those frames and left every object tentative).
+  // Frame topic as a driver would, at twice the daemons' rate (more under ASan): each daemon
+  // takes every other frame, one view only, an unchanged scene that must still confirm what it
+  // shows (the static-scene filter once skipped those frames and left every object tentative).
   auto scene = LoadBuiltinScene("breakfast");
   ASSERT_TRUE(scene.ok()) << scene.status();
   EpisodeSource episode(*scene);
@@ -77,10 +77,9 @@ TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
       ASSERT_TRUE((*writer)->Write(**f).ok());
     }
   }
-  // The annotator budget lets a sanitized daemon's slower annotators finish (past the default
-  // 200 ms they are stopped, then disabled); the waits are Scaled() for the same reason.
-  const std::string config =
-      WriteConfig("source: {type: dds}\nrate_hz: 2\nannotator_timeout_ms: 3000\n");
+  // 2 Hz with the sanitizer's frame budget (LoopConfig); the waits are Scaled() for the same
+  // reason.
+  const std::string config = WriteConfig("source: {type: dds}\n" + testing::LoopConfig(2));
   const std::string wait_ms = std::to_string(Scaled(20s).count());
   const int domain_a = TestDomain();
   const int domain_b = domain_a + 100;  // TestDomain() gives 1..90: no other test is there

@@ -29,20 +29,20 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::Connect;
+using testing::LoopConfig;
 using testing::RunCommand;
 using testing::Scaled;
 using testing::TestDomain;
 using testing::WriteConfig;
 
-// The annotator budget lets a sanitized daemon's slower annotators finish (past the default
-// 200 ms they would be stopped, then disabled, and no object confirmed); the tests' waits on the
-// daemon are Scaled() for the same reason. Every config here has it.
+// Every daemon here runs at 2 Hz with the sanitizer's frame budget (LoopConfig: a third of the
+// rate under ASan, so that its slower frames are not cut short and its annotators disabled); the
+// tests' waits on the daemon are Scaled() for the same reason.
 // Two workers: one task at a time (one worker stays free for queries).
-const char kConfig[] =
+const std::string kConfig =
     "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-    "rate_hz: 2\n"
-    "queries: {workers: 2}\n"
-    "annotator_timeout_ms: 3000\n";
+    "queries: {workers: 2}\n" +
+    LoopConfig(2);
 
 // A CLI --timeout-ms for a wait that takes `wait` in the release build.
 std::string TimeoutMs(std::chrono::milliseconds wait) {
@@ -227,11 +227,11 @@ TEST(TaskTest, CountSaysHowManyMatch) {
 TEST(TaskTest, ScanRunsThePlannedPipelineUntilStoppedOneAtATime) {
   const int domain = TestDomain();
   // Three workers: two tasks may run, so that the second scan is refused for being a scan.
-  ChildProcess daemon(
-      {BinaryPath("sherlockd"), "--config",
-       WriteConfig("source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-                   "rate_hz: 2\nqueries: {workers: 3}\nannotator_timeout_ms: 3000\n"),
-       "--domain", std::to_string(domain)});
+  ChildProcess daemon({BinaryPath("sherlockd"), "--config",
+                       WriteConfig("source: {type: scene, scene: breakfast, cached_frames: 2}\n"
+                                   "queries: {workers: 3}\n" +
+                                   LoopConfig(2)),
+                       "--domain", std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
   ASSERT_TRUE(GreenBox(*c).has_value()) << daemon.Output();
@@ -288,8 +288,8 @@ TEST(TaskTest, SupermarketScanForShelfFloorsThenCountProductsInFacings) {
   const int domain = TestDomain();
   ChildProcess daemon({BinaryPath("sherlockd"), "--config",
                        WriteConfig("source: {type: scene, scene: supermarket-shelf, seed: 9201, "
-                                   "cached_frames: 2}\nrate_hz: 2\nqueries: {workers: 3}\n"
-                                   "annotator_timeout_ms: 3000\n"),
+                                   "cached_frames: 2}\nqueries: {workers: 3}\n" +
+                                   LoopConfig(2)),
                        "--domain", std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();

@@ -8,8 +8,8 @@
 
 namespace sherlock::testing {
 
-/// A client on `domain` that waits up to 20 s for the daemon; null (with a test failure naming
-/// the error) when it cannot connect.
+/// A client on `domain` that waits up to Scaled(20 s) for the daemon; null (with a test failure
+/// naming the error) when it cannot connect.
 std::unique_ptr<client::Client> Connect(int domain);
 
 }  // namespace sherlock::testing
