@@ -256,6 +256,7 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   service_options.domain_id = static_cast<uint32_t>(config.dds.domain);
   service_options.dds_config_xml = dds_xml;
   service_options.workers = config.queries.workers;
+  service_options.worker_nice = config.queries.nice;
   service_options.max_queued = static_cast<size_t>(config.queries.max_queued);
   service_options.default_deadline_ms = config.queries.default_deadline_ms;
   SHERLOCK_ASSIGN_OR_RETURN(d->service, QueryService::Create(service_options, d->handler.get()));

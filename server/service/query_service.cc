@@ -1,5 +1,11 @@
 #include "server/service/query_service.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -20,6 +26,20 @@ namespace sherlock {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Raises the calling thread's nice value by `increment` (Linux: PRIO_PROCESS with a thread id is
+// that thread alone). Relative, so that a daemon started with nice keeps its workers below itself.
+void LowerThreadPriority(int increment) {
+  if (increment <= 0) return;
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  errno = 0;
+  const int now = getpriority(PRIO_PROCESS, tid);
+  if (errno != 0) return;
+  if (setpriority(PRIO_PROCESS, tid, std::min(19, now + increment)) != 0) {
+    std::fprintf(stderr, "sherlockd: could not lower a query worker's priority (errno %d)\n",
+                 errno);
+  }
+}
 
 struct Job {
   IncomingQuery query;
@@ -137,6 +157,7 @@ void QueryService::Impl::Listen() {
 }
 
 void QueryService::Impl::Work() {
+  LowerThreadPriority(options.worker_nice);
   while (true) {
     Job job;
     {

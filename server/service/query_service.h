@@ -17,6 +17,10 @@ struct QueryServiceOptions {
   std::string dds_config_xml;
   /// Threads answering queries. Default: 4.
   int workers = 4;
+  /// Added to the daemon's nice value for the query workers (0 to 19): under a flood of queries
+  /// the continuous loop keeps its rate, as the workers then get only what the loop leaves of the
+  /// CPU; an idle machine still answers at once. Default: 5.
+  int worker_nice = 5;
   /// Queries waiting for a worker; past this a query is answered "busy". Default: 256.
   size_t max_queued = 256;
   /// How long an answer waits for the client's answer reader to be discovered. Default: 2000 ms.

@@ -8,7 +8,8 @@
 // sherlockd runs the continuous pipeline at 10 Hz on the built-in breakfast scene throughout a-c.
 //
 //   service_bench [latency] [cli] [throughput] [rss]     (no argument: all four)
-// Environment: SHERLOCK_BENCH_DOMAIN (default 211), SHERLOCK_BENCH_QUERIES (default 3000).
+// Environment: SHERLOCK_BENCH_DOMAIN (default 211), SHERLOCK_BENCH_QUERIES (default 3000),
+// SHERLOCK_BENCH_YAML (config keys for c's second daemon instead of the defaults, to compare).
 
 #include <fcntl.h>
 #include <signal.h>
@@ -89,10 +90,12 @@ std::string Bin(const std::string& name) { return std::string(SHERLOCK_BINARY_DI
 // A sherlockd child process on the built-in breakfast scene.
 class Daemon {
  public:
-  Daemon(int domain, double rate_hz) {
+  // `extra_yaml`: further top-level keys of the config ("queries: {nice: 0}\n").
+  Daemon(int domain, double rate_hz, const std::string& extra_yaml = "") {
     config_ = "/tmp/service-bench-" + std::to_string(getpid()) + ".yaml";
     std::ofstream(config_) << "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-                           << "rate_hz: " << rate_hz << "\n";
+                           << "rate_hz: " << rate_hz << "\n"
+                           << extra_yaml;
     pid_ = Spawn({Bin("sherlockd"), "--config", config_, "--domain", std::to_string(domain)},
                  "/tmp/service-bench-sherlockd.log");
   }
@@ -257,13 +260,15 @@ void Cli(int domain) {
   std::printf("  baseline /bin/true start to exit: median %.1f ms; ratio %.1f\n", base, cli / base);
 }
 
-void Throughput(int domain) {
-  Daemon daemon(domain, 10);
+// `extra_yaml` and `label`: the daemon's config beyond the defaults, and how the figures name it.
+void Throughput(int domain, const std::string& extra_yaml, const char* label) {
+  Daemon daemon(domain, 10, extra_yaml);
   constexpr int kClients = 8, kInFlight = 16;
   std::vector<std::unique_ptr<sherlock::client::Client>> clients;
   for (int i = 0; i < kClients; ++i) clients.push_back(ConnectWarm(domain));
   std::this_thread::sleep_for(4s);  // Status measures the rate over the last 3 s
-  PrintHealth(*clients[0], "before c (last 3 s)");
+  std::printf("c. %s:\n", label);
+  PrintHealth(*clients[0], "before the queries (last 3 s)");
   std::atomic<bool> stop{false};
   std::atomic<long> ok{0}, failed{0};
   std::mutex mu;
@@ -296,7 +301,7 @@ void Throughput(int domain) {
   stop = true;
   std::unique_lock lock(mu);
   cv.wait_for(lock, 10s, [&] { return outstanding == 0; });
-  std::printf("c. %d clients, %d queries in flight each, %.1f s:\n", kClients, kInFlight, seconds);
+  std::printf("  %d clients, %d queries in flight each, %.1f s:\n", kClients, kInFlight, seconds);
   std::printf("  %.0f queries/s to their final answers (target >= 5000), %ld failed\n",
               static_cast<double>(answered) / seconds, failed.load());
 }
@@ -335,7 +340,13 @@ int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
   if (parts.count("latency")) Latency(domain);
   if (parts.count("cli")) Cli(domain);
-  if (parts.count("throughput")) Throughput(domain);
+  if (parts.count("throughput")) {
+    // The baseline: query workers at the loop's own priority (what the loop lost to them before).
+    Throughput(domain, "queries: {nice: 0}\n", "baseline, query workers at nice 0");
+    const char* yaml = std::getenv("SHERLOCK_BENCH_YAML");
+    Throughput(domain, yaml != nullptr ? std::string(yaml) + "\n" : "",
+               yaml != nullptr ? yaml : "default config (query workers niced)");
+  }
   if (parts.count("rss")) Rss(domain);
   return 0;
 }

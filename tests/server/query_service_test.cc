@@ -1,7 +1,11 @@
 #include "server/service/query_service.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -223,6 +227,24 @@ TEST(QueryServiceTest, AClientThatDisappearsMidStreamStopsItsAnswer) {
   auto c2 = Connect();
   ASSERT_NE(c2, nullptr);
   EXPECT_TRUE(c2->Query("(detect (an object))", 5s).ok());
+}
+
+// The loop-keeps-its-rate policy (issue 8): query workers run below the daemon's own priority,
+// by the configured increment, relative to whatever nice value the daemon was started with.
+TEST(QueryServiceTest, WorkersRunNicedRelativeToTheDaemon) {
+  const int own = getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+  QueryServiceOptions options;
+  options.worker_nice = 3;
+  Service s(options);
+  std::atomic<int> seen{-100};
+  s.handler.body = [&](const IncomingQuery& q, AnswerSink& sink) {
+    seen = getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+    Echo(q, sink, 0);
+  };
+  auto c = Connect();
+  ASSERT_NE(c, nullptr);
+  ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
+  EXPECT_EQ(seen.load(), std::min(19, own + 3));
 }
 
 TEST(QueryServiceTest, ConnectWithoutADaemonFailsClearly) {
