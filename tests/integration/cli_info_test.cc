@@ -203,7 +203,7 @@ TEST(SnapshotCommandTest, WritesTheLatestFrameWithItsHypothesesDrawn) {
   ChildProcess replay({BinaryPath("sherlock-replay"), recording, "--rate", "2", "--loop",
                        "--domain", std::to_string(domain), "--wait-ms", "20000"});
   std::optional<client::Snapshot> snapshot;
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  const auto give_up = std::chrono::steady_clock::now() + testing::Scaled(60s);
   while (std::chrono::steady_clock::now() < give_up) {
     auto s = c->TakeSnapshot(5s);
     if (s.ok() && s.value().hypotheses > 0) {

@@ -2,6 +2,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <fstream>
 #include <thread>
 
@@ -73,8 +74,16 @@ TEST(DaemonTest, HealthShowsTheLoopAtItsRate) {
                        std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
-  std::this_thread::sleep_for(4500ms);  // the rate is measured over the last 3 s
+  // The rate is measured over the last 3 s. Read again (for a while) if a window held a slower
+  // stretch: a loaded machine can keep a sanitized daemon from a core for a moment.
+  std::this_thread::sleep_for(3500ms);
+  const auto give_up = std::chrono::steady_clock::now() + testing::Scaled(10s);
   auto h = c->ReadHealth(5s);
+  while (h.ok() && std::abs(h.value().loop_rate_hz - 2.0) > 0.05 * 2.0 &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(1s);  // Status comes once a second
+    h = c->ReadHealth(5s);
+  }
   ASSERT_TRUE(h.ok()) << h.error().message;
   EXPECT_EQ(h.value().target_rate_hz, 2.0);
   EXPECT_GE(h.value().loop_rate_hz, 0.95 * 2.0);
@@ -93,8 +102,10 @@ TEST(DaemonTest, SigtermStopsCleanly) {
                        std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr);
-  const int status = daemon.Stop(SIGTERM, 10000);
-  ASSERT_NE(status, -1) << "sherlockd did not stop within 10 s";
+  // Scaled: a sanitized daemon also runs its leak check on the way out.
+  const int status = daemon.Stop(SIGTERM, static_cast<int>(testing::Scaled(10s).count()));
+  ASSERT_NE(status, -1) << "sherlockd did not stop within " << testing::Scaled(10s).count()
+                        << " ms";
   EXPECT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_NE(daemon.Output().find("sherlockd: stopped"), std::string::npos) << daemon.Output();

@@ -77,7 +77,7 @@ TEST(RecordTest, ReplayFeedsTheDaemonAndRecordWritesTheTopicBack) {
 
   // The daemon analyses the replayed frames: its source is running on fresh frames.
   auto health = c.value()->ReadHealth(5s);
-  const auto give_up = std::chrono::steady_clock::now() + 20s;
+  const auto give_up = std::chrono::steady_clock::now() + testing::Scaled(20s);
   while (health.ok() && health.value().source_state != "running" &&
          std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(500ms);  // Status comes once a second

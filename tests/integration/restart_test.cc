@@ -47,7 +47,7 @@ std::string WriteConfig(const std::string& dir, const std::string& name, double 
 // client may match it first and send the query before the restarted daemon's reader is known.
 client::QueryResult FirstAnswer(client::Client& c, const std::string& text) {
   client::QueryResult r;
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  const auto give_up = std::chrono::steady_clock::now() + testing::Scaled(60s);
   while (std::chrono::steady_clock::now() < give_up) {
     r = c.Query(text, 3s);
     if (r.status_code != static_cast<int>(StatusCode::kUnavailable) &&

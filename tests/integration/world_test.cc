@@ -36,7 +36,7 @@ const char kBreakfastConfig[] =
 // frames); returns the last world read.
 std::vector<client::WorldObject> WaitForWorld(client::Client& c, size_t n) {
   std::vector<client::WorldObject> world;
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  const auto give_up = std::chrono::steady_clock::now() + testing::Scaled(60s);
   while (std::chrono::steady_clock::now() < give_up) {
     auto w = c.ReadWorld(5s);
     if (w.ok()) world = w.value();
