@@ -213,6 +213,19 @@ TEST(InspectExpertsTest, ABottlesVolumeIsItsCylindersAndItsOpeningIsAtItsTop) {
   ASSERT_EQ(radius.size(), 1u) << opening->value;
   EXPECT_GT(radius[0], 0.005) << opening->value;
   EXPECT_LT(radius[0], 0.035) << opening->value;  // the neck, narrower than the body
+  // Its blue cap: a part CapDetector finds at the top of the fitted cylinder.
+  const auto c = d.client->Inspect(bottle->id, {"cap"}, Scaled(30s));
+  ASSERT_TRUE(c.ok()) << c.status_message;
+  EXPECT_EQ(c.status_message, "measured by SacModelFitter, CapDetector on the latest frame");
+  ASSERT_EQ(c.objects.size(), 1u);
+  const client::Annotation* cap = Inspected(c.objects[0], "cap");
+  ASSERT_NE(cap, nullptr);
+  const std::vector<double> at = Numbers(cap->value, "center");
+  ASSERT_EQ(at.size(), 3u) << cap->value;
+  EXPECT_NEAR(at[0], -0.4, 0.03) << cap->value;
+  EXPECT_NEAR(at[1], 0.45, 0.03) << cap->value;
+  EXPECT_GT(at[2], 0.9 + 0.2 * 0.6) << cap->value;
+  EXPECT_LT(at[2], 0.9 + 0.2 + 0.01) << cap->value;
 }
 
 }  // namespace
