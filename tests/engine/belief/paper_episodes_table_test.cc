@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "annotators/register.h"
 #include "engine/belief/paper_episodes.h"
 #include "engine/pipeline/pipeline.h"
@@ -8,12 +10,18 @@
 namespace sherlock {
 namespace {
 
-// CI's run of the whole `sherlock episodes` table at a reduced frame rate (2 Hz; the benchmark
-// command runs 10 Hz) through the default continuous pipeline: the acceptance, episode by
-// episode, on the held-out seed kPaperEpisodeHeldOutSeed (paper_episodes.h lists the tuning seeds).
-// "Exactly the true objects" is scored one to one by place, not as a count: a lost object and a
-// duplicate must not cancel out.
+// CI's run of the whole `sherlock episodes` table at a reduced frame rate (2 Hz; the command runs
+// 10 Hz, the daemon's rate) through the default continuous pipeline: the acceptance,
+// episode by episode, on the held-out seed kPaperEpisodeHeldOutSeed (paper_episodes.h lists the
+// tuning seeds). "Exactly the true objects" is scored one to one by place, not as a count: a lost
+// object and a duplicate must not cancel out. SHERLOCK_EPISODE_RATE_HZ=10 runs it at the robot's
+// rate (about five times as long: some 10 CPU minutes in the release build).
 class PaperEpisodeTable : public testing::TestWithParam<int> {};
+
+double EpisodeRateHz() {
+  const char* rate = std::getenv("SHERLOCK_EPISODE_RATE_HZ");
+  return rate != nullptr ? std::atof(rate) : 2.0;
+}
 
 TEST_P(PaperEpisodeTable, FiltersOnGiveTheTrueCountAndOffFewerSpuriousThanRoboSherlock) {
   const PaperEpisodeSpec& episode = PaperEpisodes()[GetParam()];
@@ -22,7 +30,9 @@ TEST_P(PaperEpisodeTable, FiltersOnGiveTheTrueCountAndOffFewerSpuriousThanRoboSh
   ASSERT_TRUE(spec.ok()) << spec.status();
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  auto scene = MakePaperEpisodeScene(episode, kPaperEpisodeHeldOutSeed, 2.0);
+  const double rate_hz = EpisodeRateHz();
+  ASSERT_GT(rate_hz, 0.0) << "SHERLOCK_EPISODE_RATE_HZ must be a positive number of Hz";
+  auto scene = MakePaperEpisodeScene(episode, kPaperEpisodeHeldOutSeed, rate_hz);
   ASSERT_TRUE(scene.ok()) << scene.status();
   BeliefStateOptions on;
   on.regions = PaperEpisodeRegions();
