@@ -24,30 +24,18 @@ std::vector<cv::Point2f> ConvexHullOf(const std::vector<cv::Point2f>& points) {
   }
   // Extremes in the directions E, NE, N, NW, W, SW, S, SE: counter-clockwise (y up) around the
   // hull, each a hull vertex.
-  const auto score = [](int k, cv::Point2f p) {
-    switch (k) {
-      case 0:
-        return p.x;
-      case 1:
-        return p.x + p.y;
-      case 2:
-        return p.y;
-      case 3:
-        return p.y - p.x;
-      case 4:
-        return -p.x;
-      case 5:
-        return -p.x - p.y;
-      case 6:
-        return -p.y;
-      default:
-        return p.x - p.y;
-    }
+  auto scores = [](cv::Point2f p, float* s) {
+    s[0] = p.x, s[1] = p.x + p.y, s[2] = p.y, s[3] = p.y - p.x;
+    s[4] = -p.x, s[5] = -p.x - p.y, s[6] = -p.y, s[7] = p.x - p.y;
   };
+  float best[8], s[8];
   size_t extreme[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  scores(points[0], best);
   for (size_t i = 1; i < points.size(); ++i) {
+    scores(points[i], s);
+#pragma GCC unroll 8
     for (int k = 0; k < 8; ++k) {
-      if (score(k, points[i]) > score(k, points[extreme[k]])) extreme[k] = i;
+      if (s[k] > best[k]) best[k] = s[k], extreme[k] = i;
     }
   }
   std::vector<cv::Point2f> poly;
@@ -56,23 +44,27 @@ std::vector<cv::Point2f> ConvexHullOf(const std::vector<cv::Point2f>& points) {
     if (poly.empty() || p != poly.back()) poly.push_back(p);
   }
   while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
-  std::vector<cv::Point2f> kept;
   if (poly.size() < 3) {
-    kept = points;
-  } else {
-    std::vector<double> margin(poly.size());  // kClear_m times each edge's length
-    for (size_t e = 0; e < poly.size(); ++e) {
-      const cv::Point2f a = poly[e], b = poly[(e + 1) % poly.size()];
-      margin[e] =
-          kClear_m * std::hypot(static_cast<double>(b.x) - a.x, static_cast<double>(b.y) - a.y);
-    }
-    kept.reserve(points.size() / 4);
-    for (const cv::Point2f& q : points) {
-      bool inside = true;
-      for (size_t e = 0; e < poly.size() && inside; ++e) {
-        inside = Cross(poly[e], poly[(e + 1) % poly.size()], q) > margin[e];
+    cv::convexHull(points, hull, /*clockwise=*/false);
+    return hull;
+  }
+  struct Edge {
+    double ax, ay, dx, dy, margin;  // start, direction, kClear_m times its length
+  };
+  std::vector<Edge> edges;
+  for (size_t e = 0; e < poly.size(); ++e) {
+    const cv::Point2f a = poly[e], b = poly[(e + 1) % poly.size()];
+    const double dx = static_cast<double>(b.x) - a.x, dy = static_cast<double>(b.y) - a.y;
+    edges.push_back({a.x, a.y, dx, dy, kClear_m * std::hypot(dx, dy)});
+  }
+  std::vector<cv::Point2f> kept;
+  kept.reserve(points.size() / 4);
+  for (const cv::Point2f& q : points) {
+    for (const Edge& e : edges) {
+      if (e.dx * (q.y - e.ay) - e.dy * (q.x - e.ax) <= e.margin) {  // not well inside this edge
+        kept.push_back(q);
+        break;
       }
-      if (!inside) kept.push_back(q);
     }
   }
   cv::convexHull(kept, hull, /*clockwise=*/false);

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -51,10 +52,36 @@ PlaneFit FitPlane(const std::vector<Eigen::Vector3f>& points, const Eigen::Vecto
   return {n, -n.dot(c), c};
 }
 
+// Bit j of `row` (bits past n clear): whether normal (ax, ay, az) and normal j of x, y, z (n of
+// them, padded to whole vectors with zeros) are within the cone. Four pairs at a time with
+// GCC/Clang vector extensions; each lane computes Eigen's dot, x + (y + z), bit for bit.
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+void ConeRow(float ax, float ay, float az, const float* x, const float* y, const float* z, size_t n,
+             float cos_cone, uint64_t* row) {
+  const F4 vx = {ax, ax, ax, ax}, vy = {ay, ay, ay, ay}, vz = {az, az, az, az};
+  const F4 limit = {cos_cone, cos_cone, cos_cone, cos_cone};
+  for (size_t j0 = 0; j0 < n; j0 += 64) {
+    uint64_t bits = 0;
+    for (size_t j = j0; j < std::min(n, j0 + 64); j += 4) {
+      F4 bx, by, bz;
+      std::memcpy(&bx, x + j, sizeof bx);
+      std::memcpy(&by, y + j, sizeof by);
+      std::memcpy(&bz, z + j, sizeof bz);
+      const I4 in = (vx * bx + (vy * by + vz * bz)) > limit;
+      const uint64_t lanes =
+          static_cast<uint64_t>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+      bits |= lanes << (j - j0);
+    }
+    if (n - j0 < 64) bits &= (uint64_t{1} << (n - j0)) - 1;  // padding lanes
+    row[j0 / 64] = bits;
+  }
+}
+
 // The normal mode that points most against the image y axis: the up direction of a camera held
 // roughly upright. Modes are found greedily among up to 600 normals (12 degree cones). Which
-// normals share a cone is tested once per pair into bit rows (the test is symmetric), so each
-// round counts a cone's free members with popcounts instead of repeating every dot product.
+// normals share a cone is tested once per pair into bit rows, so each round counts a cone's free
+// members with popcounts instead of repeating every dot product.
 Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
   const size_t stride = std::max<size_t>(1, samples.size() / 600);
   std::vector<Eigen::Vector3f> normals;
@@ -62,14 +89,12 @@ Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
   const float cos_cone = std::cos(12.f * kDegToRad);
   const size_t n = normals.size(), words = (n + 63) / 64;
   const size_t min_mode = std::max<size_t>(10, n / 20);
+  std::vector<float> x(n + 4, 0.f), y(n + 4, 0.f), z(n + 4, 0.f);  // padded to whole vectors
+  for (size_t j = 0; j < n; ++j)
+    x[j] = normals[j].x(), y[j] = normals[j].y(), z[j] = normals[j].z();
   std::vector<uint64_t> cone(n * words, 0);  // bit j of row i: normals i and j share a cone
   for (size_t i = 0; i < n; ++i) {
-    for (size_t j = i; j < n; ++j) {
-      if (normals[i].dot(normals[j]) > cos_cone) {
-        cone[i * words + j / 64] |= uint64_t{1} << (j % 64);
-        cone[j * words + i / 64] |= uint64_t{1} << (i % 64);
-      }
-    }
+    ConeRow(x[i], y[i], z[i], x.data(), y.data(), z.data(), n, cos_cone, &cone[i * words]);
   }
   std::vector<uint64_t> free_bits(words, ~uint64_t{0});  // not yet taken by a mode
   if (n % 64 != 0) free_bits.back() = (uint64_t{1} << (n % 64)) - 1;
