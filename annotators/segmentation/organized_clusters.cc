@@ -151,6 +151,23 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
       support[i] = static_cast<int8_t>(s);
     }
   }
+  // The rows that hold candidates: the scans below skip the others.
+  size_t first_candidate = n, last_candidate = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (support[i] >= 0) {
+      first_candidate = i;
+      break;
+    }
+  }
+  for (size_t i = n; i-- > first_candidate;) {
+    if (support[i] >= 0) {
+      last_candidate = i;
+      break;
+    }
+  }
+  if (first_candidate == n) return Status::Ok();  // nothing stands on a support
+  const int y_first = static_cast<int>(first_candidate / w),
+            y_last = static_cast<int>(last_candidate / w);
   if (context.ShouldStop()) return Cancelled("OrganizedClusters: told to stop");
 
   const float jump_1m = static_cast<float>(depth_jump_m_);
@@ -162,6 +179,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   const int k = std::max(1, crease_offset_px_);
   const float concavity = static_cast<float>(concavity_);
   std::vector<char> crease(n, 0);
+  std::vector<size_t> pending;  // the crease pixels, in scan order, for step 4
   auto concave = [&](size_t a, size_t b) {
     if (support[a] < 0 || support[b] < 0) return false;
     const Eigen::Vector3f& na = nrm[a];
@@ -172,19 +190,20 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     const float len = d.norm();
     return len > 0.f && (nb - na).dot(d) < -concavity * len;
   };
-  for (int y = k; y < h - k; ++y) {
+  for (int y = std::max(k, y_first); y < std::min(h - k, y_last + 1); ++y) {
     for (int x = k; x < w - k; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       if (support[i] < 0) continue;
       if (concave(i - k, i + k) ||
           concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
         crease[i] = 1;
+        pending.push_back(i);
       }
     }
   }
   // 3. Connected components of the candidates off the creases.
   UnionFind components(static_cast<int>(n));
-  for (int y = 0; y < h; ++y) {
+  for (int y = y_first; y <= y_last; ++y) {
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       if (support[i] < 0 || crease[i]) continue;
@@ -199,14 +218,10 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     }
   }
   std::vector<int32_t> label(n, -1);
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = first_candidate; i <= last_candidate; ++i) {
     if (support[i] >= 0 && !crease[i]) label[i] = components.Find(static_cast<int>(i));
   }
   // 4. Crease pixels join a continuous neighbouring component, growing inwards from both sides.
-  std::vector<size_t> pending;
-  for (size_t i = 0; i < n; ++i) {
-    if (crease[i]) pending.push_back(i);
-  }
   for (int pass = 0; pass <= k + 1 && !pending.empty(); ++pass) {
     std::vector<std::pair<size_t, int32_t>> assigned;
     std::vector<size_t> still;
@@ -235,7 +250,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   // 5. Parts: pixels per component, in scan order; small and flat ones dropped.
   std::vector<int32_t> part_of_root(n, -1);
   std::vector<ClusterPart> parts;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = first_candidate; i <= last_candidate; ++i) {
     const int32_t root = label[i];
     if (root < 0) continue;
     if (part_of_root[root] < 0) {
@@ -270,13 +285,19 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   // Each part's pixels back in ascending order (merges appended them) by one scan of the frame,
   // cheaper than sorting every part.
+  // Only the span of the parts' pixels is scanned.
   std::vector<int32_t> owner(n, -1);
+  int32_t first = static_cast<int32_t>(n), last = -1;
   for (size_t p = 0; p < parts.size(); ++p) {
-    for (int32_t i : parts[p].pixels) owner[i] = static_cast<int32_t>(p);
+    for (int32_t i : parts[p].pixels) {
+      owner[i] = static_cast<int32_t>(p);
+      first = std::min(first, i);
+      last = std::max(last, i);
+    }
     parts[p].pixels.clear();
   }
-  for (size_t i = 0; i < n; ++i) {
-    if (owner[i] >= 0) parts[owner[i]].pixels.push_back(static_cast<int32_t>(i));
+  for (int32_t i = first; i <= last; ++i) {
+    if (owner[i] >= 0) parts[owner[i]].pixels.push_back(i);
   }
   auto in_part = [&](int32_t i) { return owner[i] >= 0; };
   // A wall or panel runs on in its own plane, and it is not level; an object touching one (a box
