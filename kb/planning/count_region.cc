@@ -1,5 +1,6 @@
 #include "kb/planning/count_region.h"
 
+#include <string>
 #include <vector>
 
 #include "engine/query/keywords.h"
@@ -18,7 +19,20 @@ Result<std::optional<CountRegion>> CountRegionOf(const query::Description& d) {
   std::vector<double> xyz;
   if (list != nullptr) {
     for (const auto& v : list->items) {
-      if (const auto* n = std::get_if<query::Number>(&v.node)) xyz.push_back(query::InBaseUnit(*n));
+      const auto* n = std::get_if<query::Number>(&v.node);
+      if (n == nullptr) continue;
+      // The position is a length (metres when bare); the quaternion's four numbers carry no unit.
+      const bool position = xyz.size() < 3;
+      const query::Dimension dimension = query::DimensionOf(*n);
+      if (dimension != query::Dimension::kNone &&
+          (!position || dimension != query::Dimension::kLength)) {
+        return InvalidArgument("count: " + std::string(position ? "a position" : "a quaternion") +
+                               " number of (pose ...) cannot be in " + n->unit +
+                               (position ? ": give a length, e.g. (pose (0.2 0.5 1.1)) in metres "
+                                           "or (pose (20cm 50cm 110cm))"
+                                         : ": qx qy qz qw are plain numbers"));
+      }
+      xyz.push_back(query::InBaseUnit(*n));
     }
   }
   // The paper's form also gives the facing's orientation (x y z qx qy qz qw); the counting
@@ -29,6 +43,11 @@ Result<std::optional<CountRegion>> CountRegionOf(const query::Description& d) {
         "qw)) in metres");
   }
   const auto* w = std::get_if<query::Number>(&width->value.node);
+  if (w != nullptr && query::DimensionOf(*w) != query::Dimension::kNone &&
+      query::DimensionOf(*w) != query::Dimension::kLength) {
+    return InvalidArgument("count: (width w) is a length; " + w->unit +
+                           " is not one, e.g. (width 30 cm)");
+  }
   if (w == nullptr || !(query::InBaseUnit(*w) > 0)) {
     return InvalidArgument("count: (width w) must be a positive length, e.g. (width 30 cm)");
   }

@@ -10,3 +10,5 @@ sherlock_test(expert_planning_test SOURCES expert_planning_test.cc
               ${PROJECT_SOURCE_DIR}/tests/integration/daemon_process.cc
               LIBS sherlock::kb sherlock::annotators)
 add_dependencies(expert_planning_test sherlock sherlock-plan)
+# Count regions: pose and width checked by kind of unit (issue 9).
+sherlock_test(count_region_test SOURCES count_region_test.cc LIBS sherlock::kb sherlock::query)
