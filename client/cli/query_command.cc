@@ -12,6 +12,9 @@ namespace {
 
 constexpr int kDeadlineExceeded = static_cast<int>(StatusCode::kDeadlineExceeded);
 constexpr int kUnavailable = static_cast<int>(StatusCode::kUnavailable);
+// What was asked for is not there (no object #x, a facing out of view): nothing matched, exit 1
+// as the README promises, not a refusal of the query (2).
+constexpr int kNotFound = static_cast<int>(StatusCode::kNotFound);
 
 std::string Fixed(double v, int digits) {
   std::ostringstream os;
@@ -92,13 +95,15 @@ int RunQueryCommand(const QueryCommandOptions& options, std::ostream& out, std::
   }
   if (!r.ok() && !options.json) {
     err << "sherlock query: " << r.status_message << "\n";
-    return kExitQueryError;
+    return r.status_code == kNotFound ? kExitNoMatch : kExitQueryError;
   }
   // Flushed now: on a pipe std::cout holds the answer until exit, behind DDS's shutdown.
   out << (options.json ? FormatJson(r) : FormatTable(r)) << std::flush;
   if (!r.ok()) {
-    return (r.status_code == kDeadlineExceeded || r.status_code == kUnavailable) ? kExitUnreachable
-                                                                                 : kExitQueryError;
+    if (r.status_code == kDeadlineExceeded || r.status_code == kUnavailable) {
+      return kExitUnreachable;
+    }
+    return r.status_code == kNotFound ? kExitNoMatch : kExitQueryError;
   }
   return r.objects.empty() ? kExitNoMatch : kExitAnswered;
 }

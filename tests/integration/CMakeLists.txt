@@ -44,4 +44,4 @@ add_dependencies(replay_world_test sherlockd sherlock sherlock-record sherlock-r
 # inspect runs the experts its plan names, on built-in scenes through sherlockd (issue 9).
 sherlock_test(inspect_experts_test SOURCES daemon_process.cc test_client.cc inspect_experts_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
-add_dependencies(inspect_experts_test sherlockd)
+add_dependencies(inspect_experts_test sherlockd sherlock)

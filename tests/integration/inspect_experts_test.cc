@@ -180,6 +180,18 @@ TEST(InspectExpertsTest, ACupsGraspPointsAreOnItsHandleAndItsVolumeAndOpeningFit
   const auto seen = d.client->Inspect(cup->id, {"last-seen", "color"}, Scaled(10s));
   ASSERT_TRUE(seen.ok()) << seen.status_message;
   EXPECT_EQ(seen.status_message, "from the belief state");
+  // An unknown object is not there: nothing matched (exit 1, as the README says), not a refusal.
+  std::string out;
+  EXPECT_EQ(testing::RunCommand({BinaryPath("sherlock"), "query", "(inspect #obj-999 :volume)",
+                                 "--domain", std::to_string(d.domain)},
+                                out),
+            1)
+      << out;
+  EXPECT_EQ(testing::RunCommand({BinaryPath("sherlock"), "query", "(inspect #obj-999 :volume)",
+                                 "--json", "--domain", std::to_string(d.domain)},
+                                out),
+            1)
+      << out;
   // A keyword no expert serves is refused by name.
   const auto refused = d.client->Inspect(cup->id, {"smell"}, Scaled(10s));
   EXPECT_EQ(refused.status_code, static_cast<int>(StatusCode::kFailedPrecondition));
