@@ -8,6 +8,9 @@
 #include <cstring>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 #include "annotators/common/convex_polygon.h"
 #include "annotators/common/union_find.h"
@@ -69,8 +72,12 @@ void ConeRow(float ax, float ay, float az, const float* x, const float* y, const
       std::memcpy(&by, y + j, sizeof by);
       std::memcpy(&bz, z + j, sizeof bz);
       const I4 in = (vx * bx + (vy * by + vz * bz)) > limit;
+#if defined(__SSE2__)
+      const uint64_t lanes = static_cast<uint64_t>(_mm_movemask_ps(std::bit_cast<__m128>(in)));
+#else
       const uint64_t lanes =
           static_cast<uint64_t>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+#endif
       bits |= lanes << (j - j0);
     }
     if (n - j0 < 64) bits &= (uint64_t{1} << (n - j0)) - 1;  // padding lanes
