@@ -90,6 +90,16 @@ LoopStats ContinuousLoop::stats() const {
   return s;
 }
 
+LoopFreshness ContinuousLoop::freshness() const {
+  std::lock_guard lock(mu_);
+  LoopFreshness f;
+  f.source_state = stats_.source_state;
+  if (latest_ != nullptr) {
+    f.since_latest_frame_s = std::chrono::duration<double>(Clock::now() - latest_at_).count();
+  }
+  return f;
+}
+
 void ContinuousLoop::Iterate(const std::stop_token& stop) {
   auto next = source_->Next();
   if (!next.ok()) {

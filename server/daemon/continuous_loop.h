@@ -28,6 +28,13 @@ struct LoopStats {
   std::vector<std::string> disabled_annotators;  // for overrunning on 5 frames in a row
 };
 
+/// What an answer's freshness needs of LoopStats, without its per-annotator medians (asked by every
+/// query: stats() cost a query about as much as matching did).
+struct LoopFreshness {
+  std::string source_state;
+  double since_latest_frame_s = -1;  // as LoopStats
+};
+
 /// Called on the loop thread after each frame with the analysed Cas.
 using CasConsumer = std::function<void(const std::shared_ptr<const Cas>&, const FrameReport&)>;
 
@@ -51,6 +58,7 @@ class ContinuousLoop {
   /// The latest analysed Cas (null before the first frame).
   std::shared_ptr<const Cas> latest() const;
   LoopStats stats() const;
+  LoopFreshness freshness() const;
 
  private:
   void Run(const std::stop_token& stop);

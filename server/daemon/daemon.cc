@@ -131,7 +131,7 @@ struct Daemon::Impl {
       f.source_state = "starting";
       return f;
     }
-    const LoopStats s = l->stats();
+    const LoopFreshness s = l->freshness();
     f.frame_age_s = s.since_latest_frame_s;
     f.source_state = s.source_state;
     const double limit_s = std::max(2.0, 4.0 / config.rate_hz);

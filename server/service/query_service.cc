@@ -53,19 +53,21 @@ struct QueryService::Impl {
   QueryHandler* handler = nullptr;
   dds::Entity participant, query_topic, answer_topic;
   dds::Endpoint query_reader;
-  dds::Entity waitset, guard, read_condition;
+  dds::Entity waitset, guard;
   dds::Entity subscriptions, subscriptions_condition;  // discovered readers, for ClientWriters
   std::unique_ptr<ClientWriters> writers;
 
   std::mutex mu;
   std::condition_variable cv;
   std::deque<Job> queue;
+  std::deque<std::pair<Job, Status>> refusals;  // answered by Listen(), never on a DDS thread
   bool stopping = false;
   std::thread listener;
   std::vector<std::thread> workers;
 
   std::atomic<uint64_t> received{0}, answered{0}, busy{0}, unmatched{0}, dropped{0};
 
+  void TakeQueries();
   void Listen();
   void Work();
   // Answers `job` with `status` and no objects, without the handler (busy, bad version, ...).
@@ -99,55 +101,65 @@ void QueryService::Impl::Answer(const Job& job) {
   ++answered;
 }
 
-void QueryService::Impl::Listen() {
+// On DDS's receive thread, as each query arrives (a DDS listener): the query reaches an idle
+// worker without a further thread's wake-up on its way. Nothing here blocks: refusals (which wait
+// for the client's reader) are handed to Listen().
+void QueryService::Impl::TakeQueries() {
   constexpr int kBatch = 32;
+  void* samples[kBatch] = {nullptr};
+  dds_sample_info_t infos[kBatch];
+  bool refused = false;
+  while (true) {
+    const dds_return_t n = dds_take(query_reader.get(), samples, infos, kBatch, kBatch);
+    if (n <= 0) break;
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& q = *static_cast<const sherlock_wire_Query*>(samples[i]);
+      ++received;
+      QuerySample sample = QueryFromWire(q, options.default_deadline_ms, Clock::now());
+      Job job;
+      job.query = std::move(sample.query);
+      job.publication = infos[i].publication_handle;
+      if (sample.verdict == QuerySampleVerdict::kDrop) {
+        if (dropped++ % 100 == 0) {
+          std::fprintf(stderr, "sherlockd: query dropped: %s\n", sample.why.message().c_str());
+        }
+        continue;
+      }
+      std::lock_guard lock(mu);
+      if (stopping) continue;  // the destructor answers nothing more
+      if (sample.verdict == QuerySampleVerdict::kRefuse) {
+        refusals.push_back({std::move(job), sample.why});
+        refused = true;
+      } else if (queue.size() >= options.max_queued) {
+        ++busy;
+        refusals.push_back(
+            {std::move(job), ResourceExhausted("busy: " + std::to_string(options.max_queued) +
+                                               " queries are waiting; try again later")});
+        refused = true;
+      } else {
+        queue.push_back(std::move(job));
+        cv.notify_one();
+      }
+    }
+    dds_return_loan(query_reader.get(), samples, n);
+    samples[0] = nullptr;
+  }
+  if (refused) dds_set_guardcondition(guard.get(), true);
+}
+
+void QueryService::Impl::Listen() {
   auto last_gc = Clock::now();
   while (true) {
     dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(100));
+    dds_set_guardcondition(guard.get(), false);
+    std::deque<std::pair<Job, Status>> refuse;
     {
       std::lock_guard lock(mu);
       if (stopping) return;
+      refuse.swap(refusals);
     }
-    void* samples[kBatch] = {nullptr};
-    dds_sample_info_t infos[kBatch];
-    while (true) {
-      const dds_return_t n = dds_take(query_reader.get(), samples, infos, kBatch, kBatch);
-      if (n <= 0) break;
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        const auto& q = *static_cast<const sherlock_wire_Query*>(samples[i]);
-        ++received;
-        QuerySample sample = QueryFromWire(q, options.default_deadline_ms, Clock::now());
-        Job job;
-        job.query = std::move(sample.query);
-        job.publication = infos[i].publication_handle;
-        if (sample.verdict == QuerySampleVerdict::kDrop) {
-          if (dropped++ % 100 == 0) {
-            std::fprintf(stderr, "sherlockd: query dropped: %s\n", sample.why.message().c_str());
-          }
-          continue;
-        }
-        if (sample.verdict == QuerySampleVerdict::kRefuse) {
-          Refuse(job, sample.why);
-          continue;
-        }
-        bool full = false;
-        {
-          std::lock_guard lock(mu);
-          full = queue.size() >= options.max_queued;
-          if (!full) queue.push_back(std::move(job));
-        }
-        if (full) {
-          ++busy;
-          Refuse(job, ResourceExhausted("busy: " + std::to_string(options.max_queued) +
-                                        " queries are waiting; try again later"));
-        } else {
-          cv.notify_one();
-        }
-      }
-      dds_return_loan(query_reader.get(), samples, n);
-      samples[0] = nullptr;
-    }
+    for (const auto& [job, why] : refuse) Refuse(job, why);
     writers->MakeForDiscoveredReaders(subscriptions.get());
     if (Clock::now() - last_gc > std::chrono::seconds(5)) {
       writers->DropIdle(std::chrono::seconds(10));
@@ -197,10 +209,7 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
       std::make_unique<ClientWriters>(p, impl->answer_topic.get(), impl->query_reader.get());
   impl->waitset = dds::Entity(dds_create_waitset(p));
   impl->guard = dds::Entity(dds_create_guardcondition(p));
-  impl->read_condition =
-      dds::Entity(dds_create_readcondition(impl->query_reader.get(), DDS_ANY_STATE));
   dds_waitset_attach(impl->waitset.get(), impl->guard.get(), 0);
-  dds_waitset_attach(impl->waitset.get(), impl->read_condition.get(), 1);
   impl->subscriptions =
       dds::Entity(dds_create_reader(p, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
   if (impl->subscriptions.get() < 0) {
@@ -210,6 +219,15 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
       dds::Entity(dds_create_readcondition(impl->subscriptions.get(), DDS_ANY_STATE));
   dds_waitset_attach(impl->waitset.get(), impl->subscriptions_condition.get(), 2);
   Impl* raw = impl.get();
+  // Before the threads start: a failure here returns with nothing to join. Queued queries wait
+  // for the workers made below.
+  dds_listener_t* on_query = dds_create_listener(raw);
+  dds_lset_data_available(on_query,
+                          [](dds_entity_t, void* arg) { static_cast<Impl*>(arg)->TakeQueries(); });
+  const dds_return_t set = dds_set_listener(impl->query_reader.get(), on_query);
+  dds_delete_listener(on_query);
+  if (set < 0) return dds::FromDds(set, "set the query reader's listener");
+  raw->TakeQueries();  // any query that arrived before the listener was set
   impl->listener = std::thread([raw] { raw->Listen(); });
   for (int i = 0; i < std::max(1, options.workers); ++i) {
     impl->workers.emplace_back([raw] { raw->Work(); });
@@ -220,6 +238,8 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
 QueryService::QueryService(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 QueryService::~QueryService() {
+  // Waits for a running callback to end (Cyclone), so none touches the queue after this.
+  dds_set_listener(impl_->query_reader.get(), nullptr);
   {
     std::lock_guard lock(impl_->mu);
     impl_->stopping = true;

@@ -9,7 +9,7 @@
 //
 //   service_bench [latency] [cli] [throughput] [rss]     (no argument: all four)
 // Environment: SHERLOCK_BENCH_DOMAIN (default 211), SHERLOCK_BENCH_QUERIES (default 3000),
-// SHERLOCK_BENCH_YAML (config keys for c's second daemon instead of the defaults, to compare).
+// SHERLOCK_BENCH_YAML (config keys for every daemon but c's baseline, to compare settings).
 
 #include <fcntl.h>
 #include <signal.h>
@@ -51,6 +51,12 @@ double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+// SHERLOCK_BENCH_YAML as config lines, or "" (the defaults).
+std::string BenchYaml() {
+  const char* v = std::getenv("SHERLOCK_BENCH_YAML");
+  return v != nullptr ? std::string(v) + "\n" : "";
 }
 
 int EnvInt(const char* name, int fallback) {
@@ -172,7 +178,7 @@ std::pair<double, double> DdsperfRoundTripUs(int domain) {
 }
 
 void Latency(int domain) {
-  Daemon daemon(domain, 10);
+  Daemon daemon(domain, 10, BenchYaml());
   auto c = ConnectWarm(domain);
   const int n = EnvInt("SHERLOCK_BENCH_QUERIES", 3000);
   std::vector<double> us;
@@ -232,7 +238,7 @@ double MsToPrintedAnswer(const std::vector<std::string>& argv, int& rc) {
 }
 
 void Cli(int domain) {
-  Daemon daemon(domain, 10);
+  Daemon daemon(domain, 10, BenchYaml());
   auto c = ConnectWarm(domain);
   constexpr int kRuns = 40;
   std::vector<double> cli_ms, exit_ms, true_ms;
@@ -316,7 +322,7 @@ long RssKb(pid_t pid) {
 }
 
 void Rss(int domain) {
-  Daemon daemon(domain, 30);
+  Daemon daemon(domain, 30, BenchYaml());
   auto c = ConnectWarm(domain);
   long peak = 0, last = 0;
   for (int i = 0; i < 40; ++i) {
@@ -344,7 +350,7 @@ int main(int argc, char** argv) {
     // The baseline: query workers at the loop's own priority (what the loop lost to them before).
     Throughput(domain, "queries: {nice: 0}\n", "baseline, query workers at nice 0");
     const char* yaml = std::getenv("SHERLOCK_BENCH_YAML");
-    Throughput(domain, yaml != nullptr ? std::string(yaml) + "\n" : "",
+    Throughput(domain, BenchYaml(),
                yaml != nullptr ? yaml : "default config (query workers niced)");
   }
   if (parts.count("rss")) Rss(domain);
