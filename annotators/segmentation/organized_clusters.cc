@@ -138,18 +138,26 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   for (const auto& plane : planes->planes) hulls.emplace_back(plane);
   std::vector<int8_t> support(n, -1);
   const float lo = static_cast<float>(min_height_m_), hi = static_cast<float>(max_height_m_);
+  // Sizes and pointers held in locals and one store per pixel: a store through int8_t may alias
+  // anything, so the compiler would reload the plane list after each one.
+  const size_t plane_count = planes->planes.size();
+  const SupportPlane* const plane_list = planes->planes.data();
+  const HullRaster* const hull_list = hulls.data();
+  const Eigen::Vector3f* const points = pts.data();
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f& p = pts[i];
+    const Eigen::Vector3f& p = points[i];
     if (!OrganizedCloud::Valid(p)) continue;
     float best = hi;
-    for (size_t s = 0; s < planes->planes.size(); ++s) {
-      const SupportPlane& plane = planes->planes[s];
+    int8_t on = -1;
+    for (size_t s = 0; s < plane_count; ++s) {
+      const SupportPlane& plane = plane_list[s];
       const float height = plane.HeightOf(p);
       if (height < lo || height >= best) continue;
-      if (!hulls[s].Inside(plane.PlaneCoordinates(p))) continue;
+      if (!hull_list[s].Inside(plane.PlaneCoordinates(p))) continue;
       best = height;
-      support[i] = static_cast<int8_t>(s);
+      on = static_cast<int8_t>(s);
     }
+    support[i] = on;
   }
   // The rows that hold candidates: the scans below skip the others.
   size_t first_candidate = n, last_candidate = 0;

@@ -356,16 +356,24 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   const int gw = (w + step - 1) / step, gh = (h + step - 1) / step;
   std::vector<int8_t> label(static_cast<size_t>(w) * h, -1);
   const float base = static_cast<float>(inlier_distance_m_);
-  for (size_t i = 0; i < label.size() && !candidates.empty(); ++i) {
-    const Eigen::Vector3f& p = pts[i];
+  // Sizes and pointers held in locals and one store per pixel: a store through int8_t may alias
+  // anything, so the compiler would reload the candidate list after each one.
+  const size_t pixel_count = label.size(), candidate_count = candidates.size();
+  const PlaneFit* const candidate_list = candidates.data();
+  const Eigen::Vector3f* const points = pts.data();
+  int8_t* const labels = label.data();
+  for (size_t i = 0; i < pixel_count && candidate_count > 0; ++i) {
+    const Eigen::Vector3f& p = points[i];
     if (!OrganizedCloud::Valid(p)) continue;
     const float thr = base * (0.5f + 0.5f * p.z() * p.z());
-    for (size_t c = 0; c < candidates.size(); ++c) {
-      if (std::abs(candidates[c].normal_C.dot(p) + candidates[c].offset_m) < thr) {
-        label[i] = static_cast<int8_t>(c);
+    int8_t on = -1;
+    for (size_t c = 0; c < candidate_count; ++c) {
+      if (std::abs(candidate_list[c].normal_C.dot(p) + candidate_list[c].offset_m) < thr) {
+        on = static_cast<int8_t>(c);
         break;
       }
     }
+    labels[i] = on;
   }
   // Connected regions of each plane on the sample grid; cell_label is the label of each cell's
   // sample pixel.
