@@ -17,7 +17,9 @@ void PerceptionHandler::CountByVolume(const kb::Plan& plan, AnswerSink& sink) {
     sink.Finish(Unavailable("no frame has been analysed yet"));
     return;
   }
-  auto run = RunPlan(*context_.registry, *context_.executor, plan, *latest.cas, "count");
+  // No hypothesis of the latest frame is kept: the counting expert's are the products.
+  auto run = RunPlanned(*context_.registry, *context_.executor, plan, *context_.continuous,
+                        *latest.cas, "count", std::vector<int>{});
   if (!run.ok()) {
     sink.Finish(run.status());
     return;

@@ -96,8 +96,8 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
                              experts + " cannot measure it"));
         return;
       }
-      auto run = RunExpertsOn(*context_.registry, *context_.executor, *plan, *context_.continuous,
-                              *latest.cas, *seen, "inspect");
+      auto run = RunPlanned(*context_.registry, *context_.executor, *plan, *context_.continuous,
+                            *latest.cas, "inspect", std::vector<int>{*seen});
       if (!run.ok()) {
         sink.Finish(run.status());
         return;

@@ -72,8 +72,9 @@ Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
   if (!NeedsExperts(plan)) {
     found.candidates = std::move(believed);
   } else {
-    SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run, RunPlan(*context_.registry, *context_.executor, plan,
-                                                      *latest.cas, "planned"));
+    SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run,
+                              RunPlanned(*context_.registry, *context_.executor, plan,
+                                         *context_.continuous, *latest.cas, "planned"));
     if (!run.report.ok()) {
       std::fprintf(stderr, "sherlockd: planned pipeline: %s\n",
                    run.report.FirstError().ToString().c_str());

@@ -4,24 +4,15 @@
 
 namespace sherlock {
 
-Result<PlannedRun> RunPlan(const Registry& registry, Executor& executor, const kb::Plan& plan,
-                           const Cas& latest, const std::string& name) {
-  auto pipeline = Pipeline::Build(registry, plan.ToPipelineSpec(name));
-  if (!pipeline.ok()) return pipeline.status().WithContext(name + " pipeline");
-  PlannedRun run;
-  run.cas = std::make_unique<Cas>(latest.frame_ptr());
-  run.report = executor.Run(*pipeline, *run.cas);
-  run.annotators = pipeline->steps().size();
-  return run;
-}
-
-Result<PlannedRun> RunExpertsOn(const Registry& registry, Executor& executor, const kb::Plan& plan,
-                                const PipelineSpec& continuous, const Cas& latest,
-                                int hypothesis_id, const std::string& name) {
+Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
+                              const PipelineSpec& continuous, const Cas& latest,
+                              const std::string& name,
+                              const std::optional<std::vector<int>>& keep) {
   std::vector<const AnnotatorDescriptor*> already_run;
   for (const StepSpec& step : continuous.steps) {
     if (const AnnotatorDescriptor* d = registry.Find(step.annotator)) already_run.push_back(d);
   }
+  PlannedRun run;
   PipelineSpec experts;
   experts.name = name;
   for (const StepSpec& step : plan.ToPipelineSpec(name).steps) {
@@ -29,25 +20,30 @@ Result<PlannedRun> RunExpertsOn(const Registry& registry, Executor& executor, co
         std::any_of(plan.steps.begin(), plan.steps.end(), [&](const kb::PlannedStep& s) {
           return s.annotator == step.annotator && s.from_continuous;
         });
-    if (!from_continuous) experts.steps.push_back(step);
+    if (from_continuous) continue;
+    experts.steps.push_back(step);
+    run.experts.push_back(step.annotator);
   }
   auto pipeline = Pipeline::Build(registry, experts, already_run);
   if (!pipeline.ok()) return pipeline.status().WithContext(name + " pipeline");
-  const auto& hypotheses = latest.hypotheses();
-  const auto it = std::find_if(hypotheses.begin(), hypotheses.end(),
-                               [&](const Hypothesis& h) { return h.id() == hypothesis_id; });
-  if (it == hypotheses.end()) {
-    return NotFound(name + " pipeline: the latest frame has no hypothesis " +
-                    std::to_string(hypothesis_id));
-  }
-  PlannedRun run;
   run.cas = std::make_unique<Cas>(latest);
-  Hypothesis only(0, it->pixels(), it->roi());
-  only.annotations() = it->annotations();
-  run.cas->hypotheses().clear();
-  run.cas->hypotheses().push_back(std::move(only));
+  if (keep) {
+    std::vector<Hypothesis> kept;
+    for (int id : *keep) {
+      const auto& all = latest.hypotheses();
+      const auto it =
+          std::find_if(all.begin(), all.end(), [&](const Hypothesis& h) { return h.id() == id; });
+      if (it == all.end()) {
+        return NotFound(name + " pipeline: the latest frame has no hypothesis " +
+                        std::to_string(id));
+      }
+      kept.emplace_back(static_cast<int>(kept.size()), it->pixels(), it->roi());
+      kept.back().annotations() = it->annotations();
+    }
+    run.cas->hypotheses() = std::move(kept);
+  }
   run.report = executor.Run(*pipeline, *run.cas);
-  run.annotators = pipeline->steps().size();
+  run.annotators = plan.steps.size();
   return run;
 }
 

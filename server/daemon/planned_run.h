@@ -1,38 +1,41 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/annotator/registry.h"
 #include "engine/base/result.h"
 #include "engine/cas/cas.h"
 #include "engine/pipeline/executor.h"
+#include "engine/pipeline/pipeline_spec.h"
 #include "kb/planning/plan.h"
 
 namespace sherlock {
 
-/// What one run of a planned pipeline on the latest analysed frame left.
+/// What one run of a planned pipeline's experts on the latest analysed frame left.
 struct PlannedRun {
-  std::unique_ptr<Cas> cas;  // the run's own Cas of that frame: its hypotheses and annotations
-  FrameReport report;        // per step; a failing expert leaves the others' results
-  size_t annotators = 0;     // steps of the built pipeline
+  std::unique_ptr<Cas> cas;  // the run's own copy of the latest Cas, with the experts' results
+  FrameReport report;        // per expert; a failing one leaves the others' results
+  size_t annotators = 0;     // the plan's steps, the continuous ones included
+  std::vector<std::string> experts;  // the steps that ran here: those the continuous one lacks
 };
 
-/// Builds the pipeline `plan` describes and runs it once, on the calling thread (a query
-/// worker), on a fresh Cas of `latest`'s frame: the continuous loop's Cas is only read. Detect's
-/// planned pipelines, counts by volume and inspect's experts all run through here. `name` names
-/// the pipeline in errors ("planned", "count", "inspect"). Fails only when the pipeline cannot
-/// be built; the steps' own failures are in the report.
-Result<PlannedRun> RunPlan(const Registry& registry, Executor& executor, const kb::Plan& plan,
-                           const Cas& latest, const std::string& name);
-
-/// Runs only the steps of `plan` that `continuous` lacks (its experts) on a copy of `latest`
-/// (the loop's Cas, made by `continuous`, whose views and annotations the copy shares) keeping
-/// only hypothesis `hypothesis_id`, renumbered 0: an inspect measures one object, so the experts
-/// (ICP, cylinder fits) run once, not once per object of the frame.
-Result<PlannedRun> RunExpertsOn(const Registry& registry, Executor& executor, const kb::Plan& plan,
-                                const PipelineSpec& continuous, const Cas& latest,
-                                int hypothesis_id, const std::string& name);
+/// Runs the steps of `plan` that `continuous` lacks (its experts), on the calling thread (a
+/// query worker), on a copy of `latest` (the loop's Cas, made by `continuous`; the copy shares
+/// its views and annotations, and the loop's Cas is only read). Detect's planned pipelines,
+/// counts by volume and inspect's experts all run through here.
+/// `keep`: the hypotheses of `latest` the experts see, renumbered from 0 in this order; nullopt:
+/// all of them. A count by volume keeps none (its expert's hypotheses are the products counted),
+/// an inspect one (the object measured, so that ICP or a cylinder fit runs once, not once per
+/// object of the frame). `name` names the pipeline in errors ("planned", "count", "inspect").
+/// Fails when the experts cannot be built or a kept hypothesis is not in `latest`; the experts'
+/// own failures are in the report.
+Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
+                              const PipelineSpec& continuous, const Cas& latest,
+                              const std::string& name,
+                              const std::optional<std::vector<int>>& keep = std::nullopt);
 
 /// True when the plan runs something the continuous pipeline does not.
 bool NeedsExperts(const kb::Plan& plan);
