@@ -5,9 +5,14 @@ sherlock_test(belief_test
 # Forks children and SIGKILLs them: its own target so that sanitizer stages can treat it apart.
 sherlock_test(belief_store_test SOURCES belief_store_test.cc LIBS sherlock::belief)
 # The paper's four episodes at a reduced frame rate, filters on and off (the full ones: `sherlock
-# episodes`). release_only: eight episode runs through the PCL pipeline take about 5 minutes in
-# the release build on the 2-core CI machine and several times that under ASan, past the CI
-# budget; the ASan stage runs paper_episodes_test (the 9-object episode, filters on) instead.
+# episodes`). release_only (issue 10 decided it): the release stage ran its eight episode runs in
+# 88 s of test time (9, 15, 20, 25 objects: 14, 16, 22, 37 s); the ASan stage's pipeline is about
+# nine times slower (paper_episodes_test, one of those runs, took 63 s there), so the table
+# would add about 13 min of test time, 6-7 min of the stage at -j2 with its 25-object episode
+# alone over 5 min, to a CI run of 43 min of 60 on a shared 2-core machine. The ASan stage runs
+# paper_episodes_test instead (the 9-object episode, filters on, scored one to one): the same
+# pipeline, belief-state filters and scoring code, on fewer objects; filters off takes the
+# filters' code out, which belief_test's filter tests cover under ASan.
 sherlock_test(paper_episodes_table_test SOURCES paper_episodes_table_test.cc
               LIBS sherlock::belief sherlock::annotators LABELS release_only)
 sherlock_test(paper_episodes_test SOURCES paper_episodes_test.cc
