@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <thread>
 
 #include "engine/cas/annotations.h"
@@ -93,9 +94,22 @@ TEST(CasTest, RoiOfPixelsMatchesPerPixelDivisionInAnyOrder) {
       {35, 12, 39, 13, 22, 20, 21},     // out of order, back into rows already seen
       {5, 6, 7, 8, 9, 10, 11, 29, 30},  // runs across row ends
       {-3, -13, 4, 15},                 // negative indices
-      {99}};
+      {99},
+      {0, 1, 2, 3, 17, 18, 19, 20, 21, 40, 41, 59, 60, 61, 95},  // sorted: runs per row
+      {3, 4, 4, 4, 9, 10, 10}};                                  // sorted, repeats, row end
   for (const auto& pixels : lists) {
     EXPECT_EQ(RoiOfPixels(pixels, 10), reference(pixels, 10));
+  }
+  std::mt19937 rng(3);  // random scan-order subsets, as many rows hold a run
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<int32_t> pixels;
+    const int keep = 1 + trial % 9;
+    for (int32_t i = static_cast<int32_t>(rng() % 500); i < 5000; ++i) {
+      if (static_cast<int>(rng() % 10) < keep) pixels.push_back(i);
+    }
+    pixels.resize(pixels.size() * (1 + rng() % 4) / 4);
+    if (pixels.empty()) continue;
+    EXPECT_EQ(RoiOfPixels(pixels, 37), reference(pixels, 37)) << "trial " << trial;
   }
   EXPECT_EQ(RoiOfPixels({}, 10), Roi{});
 }
