@@ -4,6 +4,31 @@
 
 namespace sherlock {
 
+namespace {
+
+bool Complete(const Cas& cas, const std::vector<const AnnotatorDescriptor*>& already_run) {
+  for (const AnnotatorDescriptor* d : already_run) {
+    for (const OutputSpec& out : d->outputs) {
+      if (out.is_view && !cas.HasView(out.type)) return false;
+    }
+  }
+  return true;
+}
+
+Result<PlannedRun> RunWhole(const Registry& registry, Executor& executor, const kb::Plan& plan,
+                            const Cas& latest, const std::string& name) {
+  auto pipeline = Pipeline::Build(registry, plan.ToPipelineSpec(name));
+  if (!pipeline.ok()) return pipeline.status().WithContext(name + " pipeline");
+  PlannedRun run;
+  run.cas = std::make_unique<Cas>(latest.frame_ptr());
+  run.report = executor.Run(*pipeline, *run.cas);
+  run.annotators = plan.steps.size();
+  for (const kb::PlannedStep& step : plan.steps) run.experts.push_back(step.annotator);
+  return run;
+}
+
+}  // namespace
+
 Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
                               const PipelineSpec& continuous, const Cas& latest,
                               const std::string& name,
@@ -12,6 +37,10 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
   for (const StepSpec& step : continuous.steps) {
     if (const AnnotatorDescriptor* d = registry.Find(step.annotator)) already_run.push_back(d);
   }
+  // A frame the loop cut short (an annotator past its budget, or disabled under load) lacks
+  // views the experts read: then the whole plan runs, on a fresh Cas of that frame.
+  if ((!keep || keep->empty()) && !Complete(latest, already_run))
+    return RunWhole(registry, executor, plan, latest, name);
   PlannedRun run;
   PipelineSpec experts;
   experts.name = name;

@@ -30,6 +30,8 @@ struct PlannedRun {
 /// all of them. A count by volume keeps none (its expert's hypotheses are the products counted),
 /// an inspect one (the object measured, so that ICP or a cylinder fit runs once, not once per
 /// object of the frame). `name` names the pipeline in errors ("planned", "count", "inspect").
+/// When `latest` lacks a view the continuous pipeline makes (the loop cut the frame short) and
+/// no hypothesis is kept, the whole plan runs instead, on a fresh Cas of that frame.
 /// Fails when the experts cannot be built or a kept hypothesis is not in `latest`; the experts'
 /// own failures are in the report.
 Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
