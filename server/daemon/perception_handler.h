@@ -50,14 +50,15 @@ struct FoundObjects {
 /// - Every query is parsed first: syntax errors come back with line and column.
 /// - detect: planned against the continuous pipeline. When the continuous pipeline perceives
 ///   everything asked for, the belief state's snapshot answers at once. Otherwise the planned
-///   pipeline runs on the latest frame, here on the query pool (never on the loop's thread),
-///   and its hypotheses are matched; those that coincide with a belief-state object (within
-///   5 cm) answer with its id.
+///   experts run on a copy of the latest Cas (RunPlanned), here on the query pool (never on the
+///   loop's thread), and its hypotheses are matched; those that coincide with a belief-state object
+///   (within 5 cm) answer with its id.
 /// - inspect: the experts the planner picks for the keywords, from the object's fused class and
 ///   shape (a cylindrical container's :volume the cylinder fitter, its :opening the circle fit at
 ///   its top, a cup's :grasp-points its handle, :keypoints ORB, :sift SIFT, :class the
-///   classifier), run on the latest frame like a detect's planned pipeline; the hypothesis
-///   nearest the object answers what they measured, the belief state the rest. A keyword whose
+///   classifier), run like a detect's experts on a copy of the latest Cas that keeps only the
+///   object's hypothesis (the one the belief state assigned to it, else the nearest within
+///   6 cm); they answer what they measured, the belief state the rest. A keyword whose
 ///   expert found nothing answers "none" at confidence 0.
 /// - count: the objects a detect of the target finds (within a region when the target has
 ///   (pose x y z) and (width w)), then a final answer "N counted". A product whose size the
