@@ -256,17 +256,19 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   if (context.ShouldStop()) return Cancelled("OrganizedClusters: told to stop");
 
   // 5. Parts: pixels per component, in scan order; small and flat ones dropped.
-  std::vector<int32_t> part_of_root(n, -1);
+  // Roots are candidate pixels (a component's first), so the table spans the candidates only.
+  std::vector<int32_t> part_of_root(last_candidate - first_candidate + 1, -1);
   std::vector<ClusterPart> parts;
   for (size_t i = first_candidate; i <= last_candidate; ++i) {
     const int32_t root = label[i];
     if (root < 0) continue;
-    if (part_of_root[root] < 0) {
-      part_of_root[root] = static_cast<int32_t>(parts.size());
+    int32_t& part = part_of_root[static_cast<size_t>(root) - first_candidate];
+    if (part < 0) {
+      part = static_cast<int32_t>(parts.size());
       parts.emplace_back();
       parts.back().support = support[i];
     }
-    parts[part_of_root[root]].pixels.push_back(static_cast<int32_t>(i));
+    parts[part].pixels.push_back(static_cast<int32_t>(i));
   }
   const auto rgb = cas.View<RgbImage>(kRgbView);
   for (auto& part : parts) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
