@@ -18,6 +18,20 @@ struct FusedAttribute {
   friend bool operator==(const FusedAttribute&, const FusedAttribute&) = default;
 };
 
+/// What an inspect query's experts measured of an object (its volume, opening, grasp points, ...),
+/// kept with the object so that it is known when the object is out of view, after a pick and
+/// place and after a restart. Written by the query pool, applied by the loop (AddInspected).
+struct InspectedAttribute {
+  std::string value;        // the inspect answer's text, world frame ("4.8e-04 m^3")
+  double confidence = 0.0;  // the expert's
+  std::string measured_by;  // the experts that ran ("SacModelFitter, ContainerOpening")
+  int64_t stamp_ns = 0;     // the measured frame's stamp
+  /// Where the object was believed when measured: a place-bound value (an opening, grasp
+  /// points) no longer holds once the object has moved.
+  Eigen::Vector3d object_position_W = Eigen::Vector3d::Zero();
+  friend bool operator==(const InspectedAttribute&, const InspectedAttribute&) = default;
+};
+
 /// One object of the belief state: what the matcher, the query service and the published world
 /// state read (the "candidate object" view). Immutable once in a WorldSnapshot; the belief state
 /// copies an object before it changes it (copy-on-write), so snapshots never see a change.
@@ -32,6 +46,8 @@ struct BeliefObject {
   std::vector<double> histogram;
   /// Fused attributes by annotation type name.
   std::map<std::string, FusedAttribute> attributes;
+  /// The latest measurement of each inspected keyword ("volume", "opening"), by keyword.
+  std::map<std::string, InspectedAttribute> inspected;
   /// Region of the semantic map the object is in, empty when outside every region.
   std::string region;
   int64_t first_seen_ns = 0;

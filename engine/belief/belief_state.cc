@@ -137,7 +137,10 @@ UpdateReport BeliefState::Update(const Cas& cas) {
       std::any_of(objects_.begin(), objects_.end(), [](const auto& o) { return !o->confirmed; })) {
     report.verdict = FrameVerdict::kUse;
   }
-  if (report.verdict != FrameVerdict::kUse) return report;
+  if (report.verdict != FrameVerdict::kUse) {
+    if (ApplyInspected()) Publish(cas.frame().stamp_ns);
+    return report;
+  }
   const Frame& frame = cas.frame();
   CameraView view{frame.X_WC, frame.intrinsics, &frame.depth_m, frame.stamp_ns};
   return Integrate(ObservationsOf(cas), view);
@@ -224,6 +227,7 @@ void BeliefState::Absorb(const Observation& obs, int64_t stamp_ns, bool jump,
 
 UpdateReport BeliefState::Integrate(std::vector<Observation> observations, const CameraView& view) {
   const IdentityOptions& o = options_.identity;
+  ApplyInspected();  // published with this frame's changes
   UpdateReport report;
   const size_t before = observations.size();
   std::erase_if(observations,
@@ -387,6 +391,8 @@ int BeliefState::MergeMovedObjects(const std::vector<std::string>& disappeared_i
     moved->first_seen_ns = gone.first_seen_ns;
     moved->observations = gone.observations + newer.observations;
     moved->confirmed = true;
+    // What inspect measured of it before it was moved still holds unless measured again since.
+    moved->inspected.insert(gone.inspected.begin(), gone.inspected.end());
     for (const auto& [type, attribute] : gone.attributes) {
       FusedAttribute& sum = moved->attributes[type];
       if (sum.log_evidence.empty()) {
@@ -447,6 +453,32 @@ void BeliefState::RemoveObject(int slot) {
     objects_[slot] = std::move(objects_[last]);
   }
   objects_.pop_back();
+}
+
+void BeliefState::AddInspected(const std::string& id,
+                               std::map<std::string, InspectedAttribute> values) {
+  if (values.empty()) return;
+  std::lock_guard lock(inspected_mu_);
+  pending_inspected_.emplace_back(id, std::move(values));
+}
+
+bool BeliefState::ApplyInspected() {
+  std::vector<std::pair<std::string, std::map<std::string, InspectedAttribute>>> pending;
+  {
+    std::lock_guard lock(inspected_mu_);
+    pending.swap(pending_inspected_);
+  }
+  bool changed = false;
+  for (auto& [id, values] : pending) {
+    const auto it = slot_of_id_.find(id);
+    if (it == slot_of_id_.end()) continue;
+    auto updated = std::make_shared<BeliefObject>(*objects_[it->second]);
+    for (auto& [keyword, value] : values) updated->inspected[keyword] = std::move(value);
+    if (*updated == *objects_[it->second]) continue;
+    ReplaceObject(it->second, std::move(updated));
+    changed = true;
+  }
+  return changed;
 }
 
 void BeliefState::Publish(int64_t stamp_ns) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -80,6 +81,12 @@ class BeliefState {
   /// SIGKILL. A no-op without persistence.
   Status Acknowledge();
 
+  /// Adds what an inspect measured to object `id` (each keyword's value replaces the one held).
+  /// Any thread (a query worker): the change is queued and made by the next Update or Integrate
+  /// (the loop's next frame), then persisted and published with that frame's changes. An id that
+  /// is gone by then is dropped.
+  void AddInspected(const std::string& id, std::map<std::string, InspectedAttribute> values);
+
   /// Narrows the region of interest to the named regions of the semantic map (a pick and place:
   /// its source and destination). Empty: every region. Unknown names are InvalidArgument.
   Status SetActiveRegions(std::vector<std::string> names);
@@ -108,6 +115,8 @@ class BeliefState {
   void ReplaceObject(int slot, std::shared_ptr<const BeliefObject> object);
   void RemoveObject(int slot);
   void Publish(int64_t stamp_ns);
+  /// Makes the queued AddInspected changes; true when one changed an object.
+  bool ApplyInspected();
 
   BeliefStateOptions options_;
   ExpertReliabilities reliabilities_;
@@ -125,6 +134,10 @@ class BeliefState {
   std::set<std::string> dirty_ids_;
   std::set<std::string> erased_ids_;
   std::string recovery_report_;
+
+  std::mutex inspected_mu_;
+  std::vector<std::pair<std::string, std::map<std::string, InspectedAttribute>>>
+      pending_inspected_;  // guarded by inspected_mu_
 
   mutable std::mutex snapshot_mu_;
   std::shared_ptr<const WorldSnapshot> snapshot_;  // guarded by snapshot_mu_

@@ -58,6 +58,15 @@ void ToProto(const BeliefObject& o, belief::BeliefObjectProto* p) {
   p->set_misses(o.misses);
   p->set_confirmed(o.confirmed);
   p->set_disappeared(o.disappeared);
+  for (const auto& [keyword, inspected] : o.inspected) {
+    auto* i = p->add_inspected();
+    i->set_keyword(keyword);
+    i->set_value(inspected.value);
+    i->set_confidence(inspected.confidence);
+    i->set_measured_by(inspected.measured_by);
+    i->set_stamp_ns(inspected.stamp_ns);
+    for (int k = 0; k < 3; ++k) i->add_object_position_w(inspected.object_position_W[k]);
+  }
 }
 
 BeliefObject FromProto(const belief::BeliefObjectProto& p) {
@@ -79,6 +88,12 @@ BeliefObject FromProto(const belief::BeliefObjectProto& p) {
   o.misses = p.misses();
   o.confirmed = p.confirmed();
   o.disappeared = p.disappeared();
+  for (const auto& i : p.inspected()) {
+    InspectedAttribute& a = o.inspected[i.keyword()];
+    a = {i.value(), i.confidence(), i.measured_by(), i.stamp_ns()};
+    for (int k = 0; k < 3 && k < i.object_position_w_size(); ++k)
+      a.object_position_W[k] = i.object_position_w(k);
+  }
   return o;
 }
 

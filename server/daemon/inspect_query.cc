@@ -39,6 +39,35 @@ std::optional<int> HypothesisOf(const LatestAnalysis& latest, const std::string&
   return best;
 }
 
+// Keywords an expert measures and the belief object keeps (AddInspected). Class and pose are
+// not: the belief state fuses the class over frames, and the pose is its position.
+bool Kept(const std::string& keyword) {
+  return OnlyExpertsAnswer(keyword) || keyword == "volume" || keyword == "capacity";
+}
+
+// What the object is, not where: holds after a move.
+bool Intrinsic(const std::string& keyword) {
+  for (const char* k : {"volume", "capacity", "keypoints", "sift", "vfh"}) {
+    if (keyword == k) return true;
+  }
+  return false;
+}
+
+// The kept measurement of `keyword`, unless it is bound to a place the object has left.
+const InspectedAttribute* StillHolds(const std::string& keyword, const BeliefObject& object) {
+  const auto it = object.inspected.find(keyword);
+  if (it == object.inspected.end()) return nullptr;
+  const double moved_m = (object.position_W - it->second.object_position_W).norm();
+  return Intrinsic(keyword) || moved_m < kSameObject_m ? &it->second : nullptr;
+}
+
+// Every planned keyword of `perceived` measured before and still holding.
+bool AllMeasuredBefore(const query::InspectQuery& perceived, const BeliefObject& object) {
+  return !perceived.keywords.empty() &&
+         std::all_of(perceived.keywords.begin(), perceived.keywords.end(),
+                     [&](const auto& k) { return StillHolds(k.name, object) != nullptr; });
+}
+
 std::string Experts(const kb::Plan& plan) {
   std::string out;
   for (const kb::PlannedStep& step : plan.steps) {
@@ -76,6 +105,7 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
   const Hypothesis* measured = nullptr;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   std::string source = "from the belief state";
+  std::string measured_by;  // the experts that ran, when they did
   if (!perceived.keywords.empty()) {
     const SnapshotBeliefs beliefs(std::move(all));
     auto plan = context_.planner->PlanQuery(planned, *context_.continuous, &beliefs);
@@ -91,22 +121,29 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
       }
       const std::string experts = Experts(*plan);
       const std::optional<int> seen = HypothesisOf(latest, inspect.object_id, object->position_W);
-      if (!seen) {
+      if (!seen && AllMeasuredBefore(perceived, *object)) {
+        const InspectedAttribute& first = *StillHolds(perceived.keywords.front().name, *object);
+        source = "from the belief state: #" + inspect.object_id +
+                 " is not seen in the latest frame; measured by " + first.measured_by +
+                 " on the frame of " + std::to_string(first.stamp_ns) + " ns";
+      } else if (!seen) {
         sink.Finish(NotFound("#" + inspect.object_id + " is not seen in the latest frame, so " +
                              experts + " cannot measure it"));
         return;
+      } else {
+        auto run = RunPlanned(*context_.registry, *context_.executor, *plan, *context_.continuous,
+                              *latest.cas, "inspect", std::vector<int>{*seen});
+        if (!run.ok()) {
+          sink.Finish(run.status());
+          return;
+        }
+        measured_cas = std::move(run->cas);
+        measured = &measured_cas->hypotheses().front();
+        X_WC = measured_cas->frame().X_WC.value_or(Eigen::Isometry3d::Identity());
+        measured_by = experts;
+        source = "measured by " + experts + " on the latest frame";
+        if (!run->report.ok()) source += " (" + run->report.FirstError().ToString() + ")";
       }
-      auto run = RunPlanned(*context_.registry, *context_.executor, *plan, *context_.continuous,
-                            *latest.cas, "inspect", std::vector<int>{*seen});
-      if (!run.ok()) {
-        sink.Finish(run.status());
-        return;
-      }
-      measured_cas = std::move(run->cas);
-      measured = &measured_cas->hypotheses().front();
-      X_WC = measured_cas->frame().X_WC.value_or(Eigen::Isometry3d::Identity());
-      source = "measured by " + experts + " on the latest frame";
-      if (!run->report.ok()) source += " (" + run->report.FirstError().ToString() + ")";
     }
   }
   auto answer = InspectAnswer(candidate, *object, {});
@@ -114,18 +151,27 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
     sink.Finish(answer.status());
     return;
   }
+  std::map<std::string, InspectedAttribute> kept;  // added to the object in the belief state
   for (const auto& k : inspect.keywords) {
     if (measured != nullptr) {
       const bool part = k.name == "cap" || k.name == "lid";
       if (auto value = part ? PartAnswer(k.name, *measured_cas, X_WC)
                             : ExpertAnswer(k.name, *measured, X_WC)) {
         answer->inspected.push_back(*value);
+        if (Kept(k.name)) {
+          kept[k.name] = {value->value, value->confidence, measured_by,
+                          measured_cas->frame().stamp_ns, object->position_W};
+        }
         continue;
       }
       if (OnlyExpertsAnswer(k.name)) {  // its expert ran and found nothing
         answer->inspected.push_back({k.name, "none", 0.0});
         continue;
       }
+    } else if (const InspectedAttribute* before = StillHolds(k.name, *object)) {
+      // Not measured now: what its experts measured when it was seen.
+      answer->inspected.push_back({k.name, before->value, before->confidence});
+      continue;
     }
     auto believed = InspectAnswer(candidate, *object, {k.name});
     if (!believed.ok()) {
@@ -134,6 +180,7 @@ void PerceptionHandler::Inspect(const query::InspectQuery& inspect, AnswerSink& 
     }
     answer->inspected.push_back(believed->inspected.front());
   }
+  context_.belief->AddInspected(inspect.object_id, std::move(kept));
   sink.Send(*answer);
   sink.Finish(Status(StatusCode::kOk, source));
 }

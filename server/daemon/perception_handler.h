@@ -22,7 +22,8 @@ struct LatestAnalysis {
 /// What the handler reads. Everything outlives the handler.
 struct PerceptionContext {
   std::function<LatestAnalysis()> latest;
-  const BeliefState* belief = nullptr;
+  /// Read through snapshots; the one write is inspect's AddInspected (queued for the loop).
+  BeliefState* belief = nullptr;
   const kb::Planner* planner = nullptr;
   const kb::Matcher* matcher = nullptr;
   const Registry* registry = nullptr;
@@ -59,7 +60,10 @@ struct FoundObjects {
 ///   classifier), run like a detect's experts on a copy of the latest Cas that keeps only the
 ///   object's hypothesis (the one the belief state assigned to it, else the nearest within
 ///   6 cm); they answer what they measured, the belief state the rest. A keyword whose
-///   expert found nothing answers "none" at confidence 0.
+///   expert found nothing answers "none" at confidence 0. What they measured is added to the
+///   object in the belief state (AddInspected: kept through moves and restarts, on the world
+///   topic as "inspected.<keyword>"); an object out of view is answered from it when every
+///   keyword was measured before, saying when.
 /// - count: the objects a detect of the target finds (within a region when the target has
 ///   (pose x y z) and (width w)), then a final answer "N counted". A product whose size the
 ///   knowledge base gives, in a region (a facing: pose of its front on the floor, its width), is

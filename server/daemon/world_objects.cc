@@ -11,6 +11,12 @@ std::vector<WorldObjectData> WorldObjectsFromSnapshot(const WorldSnapshot& snaps
     const auto object = snapshot.Find(c.id);
     WorldObjectData d;
     d.object = ToAnswer(c, c.class_name.empty() ? 1.0 : c.class_confidence);
+    if (object != nullptr) {
+      for (const auto& [keyword, inspected] : object->inspected) {
+        d.object.annotations.push_back(
+            {"inspected." + keyword, inspected.value, inspected.confidence});
+      }
+    }
     d.present = object == nullptr || !object->disappeared;
     d.last_seen_ns = object == nullptr ? 0 : object->last_seen_ns;
     out.push_back(std::move(d));

@@ -225,6 +225,19 @@ TEST(InspectExpertsTest, ABottlesVolumeIsItsCylindersAndItsOpeningIsAtItsTop) {
   ASSERT_EQ(radius.size(), 1u) << opening->value;
   EXPECT_GT(radius[0], 0.005) << opening->value;
   EXPECT_LT(radius[0], 0.035) << opening->value;  // the neck, narrower than the body
+  // What was measured is added to the object in the belief state: from the next frame on the
+  // world topic carries it, and it is the answer while the experts cannot measure it again.
+  std::optional<std::string> kept;
+  for (const auto give_up = std::chrono::steady_clock::now() + Scaled(20s);
+       !kept && std::chrono::steady_clock::now() < give_up; std::this_thread::sleep_for(200ms)) {
+    const auto world = d.client->ReadWorld(Scaled(3s));
+    if (!world.ok()) continue;
+    for (const auto& o : world.value()) {
+      if (o.id == bottle->id) kept = o.Value("inspected.volume");
+    }
+  }
+  ASSERT_TRUE(kept.has_value()) << "the world topic never showed the bottle's measured volume";
+  EXPECT_EQ(*kept, volume->value);
   // Its blue cap: a part CapDetector finds at the top of the fitted cylinder.
   const auto c = d.client->Inspect(bottle->id, {"cap"}, Scaled(30s));
   ASSERT_TRUE(c.ok()) << c.status_message;

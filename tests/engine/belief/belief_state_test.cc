@@ -166,6 +166,24 @@ TEST(BeliefState, PickedAndPlacedObjectKeepsItsId) {
   EXPECT_EQ(state->Snapshot()->CountConfirmed(), 2);
 }
 
+// A picked-and-placed object keeps what inspect measured of it before it was moved.
+TEST(BeliefState, APickedAndPlacedObjectKeepsItsInspectedValues) {
+  auto state = Make();
+  for (int f = 0; f < 4; ++f) {
+    state->Integrate({Obs(0, {0, 0, 0}, 3), Obs(1, {0.4, 0, 0}, 40)}, ViewAt(f * kSecond));
+  }
+  const InspectedAttribute opening{"(center 0 0 0.1) (normal 0 0 1) (radius 0.04)", 0.8,
+                                   "ContainerOpening", 3 * kSecond, Eigen::Vector3d::Zero()};
+  state->AddInspected("obj-1", {{"opening", opening}});
+  for (int f = 4; f < 8; ++f) state->Integrate({Obs(1, {0.4, 0, 0}, 40)}, ViewAt(f * kSecond));
+  EXPECT_TRUE(state->Snapshot()->Find("obj-1")->disappeared);
+  state->Integrate({Obs(0, {-0.5, 0, 0}, 3), Obs(1, {0.4, 0, 0}, 40)}, ViewAt(8 * kSecond));
+  const auto moved = state->Snapshot()->Find("obj-1");
+  ASSERT_FALSE(moved->disappeared);
+  ASSERT_EQ(moved->inspected.count("opening"), 1u);
+  EXPECT_EQ(moved->inspected.at("opening"), opening);
+}
+
 TEST(BeliefState, AMovedObjectIsReidentifiedInTheSameFrame) {
   auto state = Make();
   for (int f = 0; f < 4; ++f) state->Integrate({Obs(0, {0, 0, 0}, 3)}, ViewAt(f * kSecond));

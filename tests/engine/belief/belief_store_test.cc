@@ -72,6 +72,36 @@ TEST(BeliefStore, RestartsWithEveryAcknowledgedObject) {
   EXPECT_NE((*state)->Snapshot()->Find("obj-4"), nullptr);
 }
 
+// Inspect's measurements are part of the object: queued from a query worker, made by the next
+// frame, persisted with it, back after a restart (from the log and from a compacted snapshot).
+TEST(BeliefStore, InspectedValuesAreKeptFromTheNextFrameOnAndSurviveARestart) {
+  for (const int compact_after : {2000, 1}) {
+    const std::string dir = FreshDir("inspected-" + std::to_string(compact_after));
+    const InspectedAttribute volume{"4.8e-04 m^3", 0.9, "SacModelFitter", 7,
+                                    Eigen::Vector3d(1, 0, 0)};
+    {
+      auto state = BeliefState::Open(Persisted(dir, compact_after));
+      ASSERT_TRUE(state.ok()) << state.status();
+      (*state)->Integrate({At(0), At(1)}, FarView(1));
+      (*state)->AddInspected("obj-2", {{"volume", volume}});
+      (*state)->AddInspected("obj-99", {{"volume", volume}});               // gone by then: dropped
+      EXPECT_TRUE((*state)->Snapshot()->Find("obj-2")->inspected.empty());  // queued
+      (*state)->Integrate({}, FarView(2));
+      ASSERT_EQ((*state)->Snapshot()->Find("obj-2")->inspected.count("volume"), 1u);
+      EXPECT_EQ((*state)->Snapshot()->Find("obj-2")->inspected.at("volume"), volume);
+      EXPECT_TRUE((*state)->Snapshot()->Find("obj-1")->inspected.empty());
+      EXPECT_EQ((*state)->Snapshot()->Find("obj-99"), nullptr);
+      ASSERT_TRUE((*state)->Acknowledge().ok());
+    }
+    auto state = BeliefState::Open(Persisted(dir, compact_after));
+    ASSERT_TRUE(state.ok()) << state.status();
+    const auto object = (*state)->Snapshot()->Find("obj-2");
+    ASSERT_NE(object, nullptr);
+    ASSERT_EQ(object->inspected.count("volume"), 1u) << "compact_after " << compact_after;
+    EXPECT_EQ(object->inspected.at("volume"), volume);
+  }
+}
+
 TEST(BeliefStore, CompactionKeepsEverything) {
   const std::string dir = FreshDir("compact");
   {
