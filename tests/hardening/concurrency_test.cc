@@ -1,7 +1,8 @@
 // The daemon's threads meeting, without DDS, for ThreadSanitizer (scripts/test runs this under
 // TSan): query workers read the continuous loop's latest Cas and stats and swap its pipeline
 // while it runs; several query workers run planned pipelines on one Executor at once; query
-// workers read belief-state snapshots while the loop integrates and persists.
+// workers read belief-state snapshots and add inspect results while the loop integrates and
+// persists.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -183,10 +184,15 @@ TEST(BeliefConcurrency, SnapshotsAreReadWhileTheLoopIntegratesAndPersists) {
       while (!stop) {
         const auto snapshot = belief.Snapshot();
         EXPECT_GE(snapshot->version(), last_version);
+        const bool fresh = snapshot->version() > last_version;
         last_version = snapshot->version();
         for (const auto& o : snapshot->Confirmed()) {
           EXPECT_FALSE(o->id.empty());
           EXPECT_TRUE(o->position_W.allFinite());
+          // An inspect's worker adds what its experts measured (the loop applies it).
+          if (fresh) {
+            belief.AddInspected(o->id, {{"volume", {"1e-04 m^3", 0.9, "test", 0, o->position_W}}});
+          }
         }
         if (snapshot->CountConfirmed() == 3) ++confirmed_seen;
       }
@@ -201,6 +207,8 @@ TEST(BeliefConcurrency, SnapshotsAreReadWhileTheLoopIntegratesAndPersists) {
   for (auto& r : readers) r.join();
   EXPECT_EQ(belief.Snapshot()->CountConfirmed(), 3);
   EXPECT_GT(confirmed_seen, 0);
+  belief.Integrate({}, View(200 * kSecond / 10));  // applies the last ones queued
+  for (const auto& o : belief.Snapshot()->Confirmed()) EXPECT_EQ(o->inspected.count("volume"), 1u);
   std::filesystem::remove_all(dir);
 }
 
