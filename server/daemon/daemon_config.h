@@ -28,9 +28,9 @@ struct SourceConfig {
 struct QueryConfig {
   /// Threads answering queries. Default: 4.
   int workers = 4;
-  /// Added to sherlockd's nice value for the query workers, 0 to 19: the continuous loop keeps its
-  /// rate under a flood of queries. Default: 5.
-  int nice = 5;
+  /// Added to sherlockd's nice value for the query workers, 0 to 19 (QueryServiceOptions::
+  /// worker_nice). Default: 0.
+  int nice = 0;
   /// Queries waiting for a worker before new ones are answered "busy". Default: 256.
   int max_queued = 256;
   /// Deadline of a query that gives none, in ms. Default: 5000.

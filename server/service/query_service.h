@@ -17,10 +17,12 @@ struct QueryServiceOptions {
   std::string dds_config_xml;
   /// Threads answering queries. Default: 4.
   int workers = 4;
-  /// Added to the daemon's nice value for the query workers (0 to 19): under a flood of queries
-  /// the continuous loop keeps its rate, as the workers then get only what the loop leaves of the
-  /// CPU; an idle machine still answers at once. Default: 5.
-  int worker_nice = 5;
+  /// Added to the daemon's nice value for the query workers (0 to 19), so that under a flood of
+  /// queries they get what the continuous loop leaves of the CPU. Default: 0, because on the
+  /// 2-core machine it did not help: service_bench throughput, quiet machine, three same-run
+  /// pairs: loop under the flood 9.66 / 8.96 / 7.93 Hz at nice 0 against 8.97 / 8.28 / 8.97 Hz
+  /// at nice 5 (the bench's own 8 clients compete with the loop as much as the workers do).
+  int worker_nice = 0;
   /// Queries waiting for a worker; past this a query is answered "busy". Default: 256.
   size_t max_queued = 256;
   /// How long an answer waits for the client's answer reader to be discovered. Default: 2000 ms.

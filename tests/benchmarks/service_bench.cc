@@ -347,11 +347,12 @@ int main(int argc, char** argv) {
   if (parts.count("latency")) Latency(domain);
   if (parts.count("cli")) Cli(domain);
   if (parts.count("throughput")) {
-    // The baseline: query workers at the loop's own priority (what the loop lost to them before).
-    Throughput(domain, "queries: {nice: 0}\n", "baseline, query workers at nice 0");
+    // The default config, then the same with the query workers niced (queries.nice), or with
+    // SHERLOCK_BENCH_YAML's keys when given: the loop's rate under the flood compared in one run.
+    Throughput(domain, "", "default config (query workers at the daemon's nice)");
     const char* yaml = std::getenv("SHERLOCK_BENCH_YAML");
-    Throughput(domain, BenchYaml(),
-               yaml != nullptr ? yaml : "default config (query workers niced)");
+    Throughput(domain, yaml != nullptr ? BenchYaml() : "queries: {nice: 5}\n",
+               yaml != nullptr ? yaml : "query workers niced by 5");
   }
   if (parts.count("rss")) Rss(domain);
   return 0;

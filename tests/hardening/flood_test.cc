@@ -42,7 +42,9 @@ TEST(FloodTest, AFullQueueAnswersBusyAndTheLoopKeepsItsRate) {
 
   constexpr int kQueries = 300;
   const auto flood_start = std::chrono::steady_clock::now();
-  // A flood for about 6 s: 50 queries a second, far more than one worker answers.
+  // A flood for about 6 s: bursts of 10 queries every 200 ms. A burst at once overflows the
+  // queue however fast the worker is (a steady 50 per second did not once the planned pipeline
+  // ran only its experts: one worker kept up on a quiet machine).
   for (int i = 0; i < kQueries; ++i) {
     client.QueryAsync(
         "(detect (an object (color red)))", [](const client::ObjectAnswer&) {},
@@ -56,7 +58,7 @@ TEST(FloodTest, AFullQueueAnswersBusyAndTheLoopKeepsItsRate) {
           ++answered;
         },
         30s);
-    std::this_thread::sleep_for(20ms);
+    if (i % 10 == 9) std::this_thread::sleep_for(200ms);
   }
   auto during = client.ReadHealth(5s);
   ASSERT_TRUE(during.ok()) << during.error().message;
