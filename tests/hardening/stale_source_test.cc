@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <set>
 #include <thread>
 
 #include "../integration/camera_frames.h"
@@ -65,15 +66,22 @@ TEST(StaleSourceTest, AnswersFromTheBeliefStateSayTheyAreStaleOnceTheSensorStops
     ASSERT_TRUE(sent.ok()) << sent.error().message;
   };
 
-  // The camera sends at 4 Hz until the belief state holds objects.
+  // The camera sends at 4 Hz until the belief state holds objects, the same ones in two answers
+  // a second apart: a sanitized daemon is still confirming objects from frames already sent when
+  // the first ones answer (5 then 7 objects were seen across the stall).
   client::QueryResult fresh;
+  std::set<std::string> previous_ids;
   const auto give_up = std::chrono::steady_clock::now() + 90s * TimeScale();
   for (int i = 0; std::chrono::steady_clock::now() < give_up; ++i) {
     send();
     std::this_thread::sleep_for(250ms);
     if (i % 4 != 3) continue;
     fresh = c.Query("(detect (an object))", 10s);
-    if (fresh.ok() && !fresh.objects.empty() && !fresh.stale) break;
+    if (!fresh.ok() || fresh.objects.empty() || fresh.stale) continue;
+    std::set<std::string> ids;
+    for (const auto& o : fresh.objects) ids.insert(o.id);
+    if (ids == previous_ids) break;
+    previous_ids = std::move(ids);
   }
   ASSERT_FALSE(fresh.objects.empty()) << fresh.status_message << daemon.Output();
   EXPECT_FALSE(fresh.stale) << fresh.source_state;
