@@ -5,12 +5,6 @@
 namespace sherlock {
 namespace {
 
-std::string Number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.4g", v);
-  return buf;
-}
-
 std::vector<double> PoseVector(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.rotation());
   const Eigen::Vector3d t = X.translation();
@@ -18,6 +12,18 @@ std::vector<double> PoseVector(const Eigen::Isometry3d& X) {
 }
 
 }  // namespace
+
+std::string AnswerNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.4g", v);
+  return buf;
+}
+
+std::string PoseText(const Eigen::Isometry3d& X_WO) {
+  std::string text;
+  for (double v : PoseVector(X_WO)) text += (text.empty() ? "" : " ") + AnswerNumber(v);
+  return text;
+}
 
 AnswerObjectData ToAnswer(const kb::CandidateObject& c, double confidence) {
   AnswerObjectData a;
@@ -31,7 +37,7 @@ AnswerObjectData ToAnswer(const kb::CandidateObject& c, double confidence) {
   }
   for (const auto& [quantity, value] : c.quantities) {
     a.annotations.push_back(
-        {quantity, Number(value) + (quantity == "volume" ? " m^3" : " m"), 1.0});
+        {quantity, AnswerNumber(value) + (quantity == "volume" ? " m^3" : " m"), 1.0});
   }
   if (!c.region.empty()) a.annotations.push_back({"location", c.region, 1.0});
   return a;
@@ -42,17 +48,16 @@ Result<AnswerObjectData> InspectAnswer(const kb::CandidateObject& c, const Belie
   AnswerObjectData a = ToAnswer(c, 1.0);
   for (const std::string& k : keywords) {
     if (k == "pose") {
-      if (!a.pose_world) return FailedPrecondition("#" + c.id + " has no pose");
-      std::string text;
-      for (double v : *a.pose_world) text += (text.empty() ? "" : " ") + Number(v);
-      a.inspected.push_back({"pose", text, 1.0});
+      if (!c.X_WO) return FailedPrecondition("#" + c.id + " has no pose");
+      a.inspected.push_back({"pose", PoseText(*c.X_WO), 1.0});
     } else if (k == "color" || k == "shape" || k == "size") {
       const kb::ScoredValue* best = c.Best(k);
       a.inspected.push_back({k, best ? best->value : "unknown", best ? best->confidence : 0.0});
     } else if (k == "class" || k == "type") {
       a.inspected.push_back({k, a.class_name, c.class_name.empty() ? 0.0 : c.class_confidence});
     } else if (c.quantities.count(k) != 0) {
-      a.inspected.push_back({k, Number(c.quantities.at(k)) + (k == "volume" ? " m^3" : " m"), 1.0});
+      a.inspected.push_back(
+          {k, AnswerNumber(c.quantities.at(k)) + (k == "volume" ? " m^3" : " m"), 1.0});
     } else if (k == "location") {
       a.inspected.push_back({k, object.region.empty() ? "none" : object.region, 1.0});
     } else if (k == "last-seen") {

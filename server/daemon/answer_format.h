@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,12 @@
 #include "server/service/query_handler.h"
 
 namespace sherlock {
+
+/// A number as answers write it: four significant digits ("%.4g").
+std::string AnswerNumber(double v);
+
+/// A world pose as answers write it: "x y z qx qy qz qw".
+std::string PoseText(const Eigen::Isometry3d& X_WO);
 
 /// An answer object for a matched candidate: its id, class, pose in the world, and its
 /// attributes in the query language's words (color, shape, size, width, depth, height, volume,

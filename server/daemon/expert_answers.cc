@@ -1,20 +1,13 @@
 #include "server/daemon/expert_answers.h"
 
-#include <cstdio>
-
 #include "engine/cas/annotations.h"
+#include "server/daemon/answer_format.h"
 
 namespace sherlock {
 namespace {
 
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.4g", v);
-  return buf;
-}
-
 std::string Triple(const Eigen::Vector3d& v) {
-  return "(" + Number(v.x()) + " " + Number(v.y()) + " " + Number(v.z()) + ")";
+  return "(" + AnswerNumber(v.x()) + " " + AnswerNumber(v.y()) + " " + AnswerNumber(v.z()) + ")";
 }
 
 // The annotation of type T from `source` (any source when empty) with the highest confidence.
@@ -64,7 +57,7 @@ std::optional<AnswerAnnotation> ExpertAnswer(const std::string& keyword,
   if (keyword == "volume" || keyword == "capacity") {
     const ModelFit* fit = From<ModelFit>(h, "");
     if (fit == nullptr || (keyword == "capacity" && fit->model != "cylinder")) return std::nullopt;
-    return AnswerAnnotation{keyword, Number(fit->volume_m3) + " m^3", fit->confidence};
+    return AnswerAnnotation{keyword, AnswerNumber(fit->volume_m3) + " m^3", fit->confidence};
   }
   if (keyword == "opening") {
     const Opening* o = From<Opening>(h, "");
@@ -72,7 +65,7 @@ std::optional<AnswerAnnotation> ExpertAnswer(const std::string& keyword,
     return AnswerAnnotation{keyword,
                             "(center " + Triple(X_WC * o->center_C).substr(1) + " (normal " +
                                 Triple(X_WC.linear() * o->normal_C).substr(1) + " (radius " +
-                                Number(o->radius_m) + ")",
+                                AnswerNumber(o->radius_m) + ")",
                             o->confidence};
   }
   if (keyword == "grasp-points" || keyword == "handle") return Grasps(keyword, h, X_WC);
@@ -93,12 +86,7 @@ std::optional<AnswerAnnotation> ExpertAnswer(const std::string& keyword,
     const Pose* p = From<Pose>(h, "ModelAlignment");
     if (p == nullptr) return std::nullopt;
     const Eigen::Isometry3d X_WO = p->has_world ? p->X_WO : X_WC * p->X_CO;
-    const Eigen::Quaterniond q(X_WO.rotation());
-    const Eigen::Vector3d t = X_WO.translation();
-    std::string text;
-    for (double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()})
-      text += (text.empty() ? "" : " ") + Number(v);
-    return AnswerAnnotation{keyword, text, p->confidence};
+    return AnswerAnnotation{keyword, PoseText(X_WO), p->confidence};
   }
   return std::nullopt;
 }
