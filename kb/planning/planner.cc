@@ -556,7 +556,8 @@ class PlanBuilder {
   }
 
   // Context through knowledge: restrict the hypothesis generators to the regions of believed
-  // objects in or on which the asked-for objects are usually found.
+  // objects in or on which the asked-for objects are usually found. What this reads of the
+  // beliefs has to be in Planner::BeliefKey, or cached plans go stale.
   void AddContext() {
     if (beliefs_ == nullptr || asked_classes_.empty()) return;
     const Ontology& o = p_.kb_.ontology();
@@ -603,6 +604,29 @@ Result<Plan> Planner::PlanDescription(const query::Description& description,
   SHERLOCK_RETURN_IF_ERROR(builder.Description(description, ""));
   SHERLOCK_RETURN_IF_ERROR(builder.Finish());
   return builder.TakePlan();
+}
+
+std::string Planner::BeliefKey(const query::Query& query,
+                               const std::vector<CandidateObject>& believed) {
+  // Separators no id, class name or shape word holds.
+  constexpr char kField = '\x1f';
+  constexpr char kRecord = '\x1e';
+  std::string key;
+  if (const auto* inspect = std::get_if<query::InspectQuery>(&query.body)) {
+    for (const CandidateObject& o : believed) {  // the first one PlanQuery takes
+      if (o.id != inspect->object_id && o.id != "#" + inspect->object_id) continue;
+      key += o.id + kField + o.class_name;
+      if (const auto it = o.symbols.find("shape"); it != o.symbols.end()) {
+        for (const ScoredValue& v : it->second) key += kField + v.value;
+      }
+      break;
+    }
+    return key;
+  }
+  for (const CandidateObject& o : believed) {
+    if (!o.class_name.empty()) key += o.id + kField + o.class_name + kRecord;
+  }
+  return key;
 }
 
 Result<Plan> Planner::PlanQuery(const query::Query& query, const PipelineSpec& continuous,

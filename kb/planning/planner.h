@@ -38,6 +38,14 @@ class Planner {
                                const PipelineSpec& continuous,
                                const BelievedObjects* beliefs = nullptr) const;
 
+  /// What PlanQuery(query, continuous, beliefs) can read of the believed objects `believed`, as
+  /// text: for the same query, continuous pipeline, knowledge base and robot, equal keys make
+  /// equal plans, so a cache of plans keys on it (server/daemon/plan_cache.h). An inspect reads
+  /// the inspected object's class and shape words; every other query the id and class of each
+  /// classified object (the context of AddContext), in their order.
+  static std::string BeliefKey(const query::Query& query,
+                               const std::vector<CandidateObject>& believed);
+
   const RobotDescription& robot() const { return robot_; }
   const KnowledgeBase& kb() const { return kb_; }
 

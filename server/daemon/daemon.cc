@@ -240,6 +240,7 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   context.registry = &registry;
   context.continuous = &d->continuous_spec;
   context.executor = &d->query_executor;
+  context.plan_cache_entries = static_cast<size_t>(config.queries.plan_cache);
   // Tasks hold a worker each; one worker always stays free for queries.
   d->tasks = std::make_unique<TaskRegistry>(std::max(1, config.queries.workers - 1));
   context.tasks = d->tasks.get();

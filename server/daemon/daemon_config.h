@@ -35,6 +35,9 @@ struct QueryConfig {
   int max_queued = 256;
   /// Deadline of a query that gives none, in ms. Default: 5000.
   int default_deadline_ms = 5000;
+  /// Plans kept for repeated detect and count queries (PlanCache), 0 to 100000; 0 plans every
+  /// query. Default: 256.
+  int plan_cache = 256;
 };
 
 struct DdsConfig {

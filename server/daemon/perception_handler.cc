@@ -45,7 +45,7 @@ void PerceptionHandler::Handle(const IncomingQuery& query, AnswerSink& sink) {
   }
   const query::Query& q = *parsed;
   if (const auto* detect = std::get_if<query::DetectQuery>(&q.body)) {
-    Detect(q, detect->description, sink);
+    Detect(query.text, q, detect->description, sink);
   } else if (const auto* inspect = std::get_if<query::InspectQuery>(&q.body)) {
     Inspect(*inspect, sink);
   } else {
@@ -53,13 +53,20 @@ void PerceptionHandler::Handle(const IncomingQuery& query, AnswerSink& sink) {
   }
 }
 
-Result<FoundObjects> PerceptionHandler::Find(const query::Query& query,
+PlanCache::Entry PerceptionHandler::PlanOf(const std::string& text, const query::Query& query,
+                                           const std::vector<kb::CandidateObject>& believed) {
+  return plans_.GetOrPlan(PlanCache::Key(text, kb::Planner::BeliefKey(query, believed)), [&] {
+    const SnapshotBeliefs beliefs(believed);
+    return context_.planner->PlanQuery(query, *context_.continuous, &beliefs);
+  });
+}
+
+Result<FoundObjects> PerceptionHandler::Find(const std::string& text, const query::Query& query,
                                              const query::Description& description) {
   std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
-  const SnapshotBeliefs beliefs(believed);
-  SHERLOCK_ASSIGN_OR_RETURN(kb::Plan plan,
-                            context_.planner->PlanQuery(query, *context_.continuous, &beliefs));
-  return FindPlanned(plan, description, std::move(believed));
+  const PlanCache::Entry plan = PlanOf(text, query, believed);
+  if (!plan->ok()) return plan->status();
+  return FindPlanned(**plan, description, std::move(believed));
 }
 
 Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
@@ -91,9 +98,9 @@ Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
   return found;
 }
 
-void PerceptionHandler::Detect(const query::Query& query, const query::Description& description,
-                               AnswerSink& sink) {
-  auto found = Find(query, description);
+void PerceptionHandler::Detect(const std::string& text, const query::Query& query,
+                               const query::Description& description, AnswerSink& sink) {
+  auto found = Find(text, query, description);
   if (!found.ok()) {
     sink.Finish(found.status());
     return;
@@ -149,7 +156,7 @@ void PerceptionHandler::Task(const IncomingQuery& incoming, const query::TaskQue
   }
   switch (task.verb) {
     case query::Verb::kCount:
-      Count(task, sink);
+      Count(incoming.text, task, sink);
       return;
     case query::Verb::kTrack:
       Track(incoming, *task.target, sink);
@@ -160,7 +167,8 @@ void PerceptionHandler::Task(const IncomingQuery& incoming, const query::TaskQue
   }
 }
 
-void PerceptionHandler::Count(const query::TaskQuery& task, AnswerSink& sink) {
+void PerceptionHandler::Count(const std::string& text, const query::TaskQuery& task,
+                              AnswerSink& sink) {
   auto region = kb::CountRegionOf(*task.target);
   if (!region.ok()) {
     sink.Finish(region.status());
@@ -173,17 +181,16 @@ void PerceptionHandler::Count(const query::TaskQuery& task, AnswerSink& sink) {
   query::Query count;
   count.body = task;
   std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
-  const SnapshotBeliefs beliefs(believed);
-  auto plan = context_.planner->PlanQuery(count, *context_.continuous, &beliefs);
-  if (!plan.ok()) {
-    sink.Finish(plan.status());
+  const PlanCache::Entry plan = PlanOf(text, count, believed);
+  if (!plan->ok()) {
+    sink.Finish(plan->status());
     return;
   }
-  if (!plan->counting_expert.empty()) {
-    CountByVolume(*plan, sink);
+  if (!(*plan)->counting_expert.empty()) {
+    CountByVolume(**plan, sink);
     return;
   }
-  auto found = FindPlanned(*plan, description, std::move(believed));
+  auto found = FindPlanned(**plan, description, std::move(believed));
   if (!found.ok()) {
     sink.Finish(found.status());
     return;

@@ -8,6 +8,7 @@
 #include "engine/pipeline/executor.h"
 #include "kb/matching/matcher.h"
 #include "kb/planning/planner.h"
+#include "server/daemon/plan_cache.h"
 #include "server/daemon/task_registry.h"
 #include "server/service/query_handler.h"
 
@@ -37,6 +38,8 @@ struct PerceptionContext {
   std::function<void(std::shared_ptr<const Pipeline> pipeline)> swap_pipeline;
   /// How fresh the belief state is now; every answer carries it. Null: not stamped.
   std::function<AnswerFreshness()> freshness;
+  /// Plans kept for repeated detects and counts (PlanCache); 0 plans every query.
+  size_t plan_cache_entries = PlanCache::kDefaultCapacity;
 };
 
 /// The matches of a description, ranked by confidence, and where they came from.
@@ -76,31 +79,40 @@ struct FoundObjects {
 ///   the experts the target needs) until (command stop) or the client goes away; each object
 ///   that comes to match in the belief state (which fuses the frames) is sent once. One scan at
 ///   a time: a second is refused (FailedPrecondition) naming the first.
+/// detect and count reuse the plan made for the same text while what the planner read of the
+/// belief state is unchanged (PlanCache).
 /// Answers are ranked by confidence; an empty answer says why nothing matched. Every answer
 /// carries the freshness of the perception behind it (stale when the sensor stalled or ended).
 /// Thread-safety: Handle() runs concurrently on the query pool; it only reads snapshots.
 class PerceptionHandler final : public QueryHandler {
  public:
-  explicit PerceptionHandler(PerceptionContext context) : context_(std::move(context)) {}
+  explicit PerceptionHandler(PerceptionContext context)
+      : context_(std::move(context)), plans_(context_.plan_cache_entries) {}
   void Handle(const IncomingQuery& query, AnswerSink& sink) override;
 
  private:
-  void Detect(const query::Query& query, const query::Description& description, AnswerSink& sink);
+  void Detect(const std::string& text, const query::Query& query,
+              const query::Description& description, AnswerSink& sink);
   void Inspect(const query::InspectQuery& inspect, AnswerSink& sink);
-  void Count(const query::TaskQuery& task, AnswerSink& sink);
+  void Count(const std::string& text, const query::TaskQuery& task, AnswerSink& sink);
   /// A count the planner made by volume (a product of known size in a facing): its pipeline on
   /// the latest frame; every hypothesis of its counting expert is one product, hidden ones too.
   void CountByVolume(const kb::Plan& plan, AnswerSink& sink);
   void Track(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Scan(const IncomingQuery& incoming, const query::Description& target, AnswerSink& sink);
   void Task(const IncomingQuery& incoming, const query::TaskQuery& task, AnswerSink& sink);
+  /// The plan of `query` (whose text is `text`) against `believed`, from plans_ when made before.
+  PlanCache::Entry PlanOf(const std::string& text, const query::Query& query,
+                          const std::vector<kb::CandidateObject>& believed);
   /// Plans `query` against the belief state, then FindPlanned.
-  Result<FoundObjects> Find(const query::Query& query, const query::Description& description);
+  Result<FoundObjects> Find(const std::string& text, const query::Query& query,
+                            const query::Description& description);
   /// The matches of `description` among `believed`, or, when `plan` needs experts, among the
   /// hypotheses of its run on the latest frame (those near a believed object take its id).
   Result<FoundObjects> FindPlanned(const kb::Plan& plan, const query::Description& description,
                                    std::vector<kb::CandidateObject> believed);
   PerceptionContext context_;
+  PlanCache plans_;  // detect's and count's, shared by the query workers
 };
 
 }  // namespace sherlock

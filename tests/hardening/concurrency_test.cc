@@ -2,7 +2,7 @@
 // TSan): query workers read the continuous loop's latest Cas and stats and swap its pipeline
 // while it runs; several query workers run planned pipelines on one Executor at once; query
 // workers read belief-state snapshots and add inspect results while the loop integrates and
-// persists.
+// persists; query workers share one cache of planned pipelines.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,6 +16,7 @@
 #include "engine/belief/belief_state.h"
 #include "engine/pipeline/executor.h"
 #include "server/daemon/continuous_loop.h"
+#include "server/daemon/plan_cache.h"
 
 namespace sherlock {
 namespace {
@@ -135,6 +136,48 @@ TEST(ExecutorConcurrency, PlannedPipelinesOfSeveralQueriesShareOneExecutor) {
   }
   for (auto& w : workers) w.join();
   EXPECT_EQ(ok, 60);
+}
+
+// Four query workers look up and plan through one PlanCache smaller than their keys (so entries
+// are evicted while others are read) while a fifth clears it now and then: every lookup gets the
+// plan of its own key, the bound holds, and every lookup is counted once.
+TEST(PlanCacheConcurrency, QueryWorkersShareOneCache) {
+  PlanCache cache(8);
+  constexpr int kWorkers = 4;
+  constexpr int kLookups = 3000;
+  std::atomic<bool> stop{false};
+  std::atomic<int> wrong{0};
+  std::atomic<int> oversized{0};
+  std::vector<std::thread> workers;
+  for (int t = 0; t < kWorkers; ++t) {
+    workers.emplace_back([&, t] {
+      for (int i = 0; i < kLookups; ++i) {
+        const std::string key =
+            "(detect (an object (color c" + std::to_string((i * 7 + t) % 12) + ")))";
+        const PlanCache::Entry plan = cache.GetOrPlan(key, [&]() -> Result<kb::Plan> {
+          kb::Plan made;
+          made.notes.push_back(key);
+          return made;
+        });
+        if (!plan->ok() || (*plan)->notes != std::vector<std::string>{key}) ++wrong;
+        if (cache.size() > cache.capacity()) ++oversized;
+      }
+    });
+  }
+  std::thread clearer([&] {
+    while (!stop) {
+      cache.Clear();
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  for (auto& w : workers) w.join();
+  stop = true;
+  clearer.join();
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(oversized, 0);
+  EXPECT_LE(cache.size(), cache.capacity());
+  EXPECT_EQ(cache.hits() + cache.misses(), static_cast<uint64_t>(kWorkers * kLookups));
+  EXPECT_GT(cache.hits(), 0u);
 }
 
 // Three objects 0.3 m apart, seen by a camera 1.5 m away (world z up).

@@ -180,6 +180,47 @@ TEST(PlannerTest, KnownContainerRestrictsTheGenerators) {
   EXPECT_TRUE(cups->steps[IndexOf(*cups, "OrganizedClusters")].regions.empty());
 }
 
+// BeliefKey holds what a plan can read of the beliefs: a classified object appearing or going
+// changes it (and the plan), an unclassified one or a changed colour does not.
+TEST(PlannerTest, BeliefKeyChangesExactlyWithWhatThePlanReads) {
+  CandidateObject rack;
+  rack.id = "rack-1";
+  rack.class_name = "TubeRack";
+  CandidateObject blob;
+  blob.id = "obj-7";
+  blob.symbols["color"] = {{"red", 0.9}};
+  auto tubes = query::Parse("(detect (a centrifuge-tube))");
+  ASSERT_TRUE(tubes.ok());
+  const std::string with_rack = Planner::BeliefKey(*tubes, {rack, blob});
+  const std::string without = Planner::BeliefKey(*tubes, {blob});
+  EXPECT_NE(with_rack, without);
+  blob.symbols["color"] = {{"blue", 0.8}};
+  EXPECT_EQ(Planner::BeliefKey(*tubes, {rack, blob}), with_rack);
+  EXPECT_EQ(Planner::BeliefKey(*tubes, {rack}), with_rack);
+  // The plans differ as the keys do: the rack restricts the clusters.
+  VectorBelievedObjects racked({rack});
+  VectorBelievedObjects bare({blob});
+  auto a = PlanFor("(detect (a centrifuge-tube))", "pr2.yaml", {"empty", {}}, &racked);
+  auto b = PlanFor("(detect (a centrifuge-tube))", "pr2.yaml", {"empty", {}}, &bare);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->steps[IndexOf(*a, "OrganizedClusters")].regions.size(), 1u);
+  EXPECT_TRUE(b->steps[IndexOf(*b, "OrganizedClusters")].regions.empty());
+  // An inspect reads the inspected object's class and shapes, nothing of the others.
+  CandidateObject cup;
+  cup.id = "obj-3";
+  cup.class_name = "Cup";
+  cup.symbols["shape"] = {{"round", 0.9}};
+  auto inspect = query::Parse("(inspect #obj-3 :volume)");
+  ASSERT_TRUE(inspect.ok());
+  const std::string cup_key = Planner::BeliefKey(*inspect, {rack, cup});
+  EXPECT_EQ(Planner::BeliefKey(*inspect, {cup}), cup_key);
+  cup.symbols["shape"] = {{"box", 0.6}, {"round", 0.4}};
+  EXPECT_NE(Planner::BeliefKey(*inspect, {cup}), cup_key);
+  cup.symbols["shape"] = {{"round", 0.9}};
+  cup.class_name = "Bowl";
+  EXPECT_NE(Planner::BeliefKey(*inspect, {cup}), cup_key);
+}
+
 // Two annotators that need each other's output.
 struct CycleA final : Annotator {
   static const AnnotatorDescriptor& Descriptor() {

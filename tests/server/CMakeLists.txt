@@ -2,3 +2,8 @@ sherlock_test(query_service_test SOURCES query_service_test.cc
               LIBS sherlock::service sherlock::client Threads::Threads)
 sherlock_test(world_publisher_test SOURCES world_publisher_test.cc
               LIBS sherlock::service sherlock::client Threads::Threads)
+# The daemon's cache of planned pipelines (issue 8); its source is compiled in, so that the test
+# links the planner but not the daemon.
+sherlock_test(plan_cache_test
+              SOURCES ${PROJECT_SOURCE_DIR}/server/daemon/plan_cache.cc plan_cache_test.cc
+              LIBS sherlock::kb sherlock::annotators)
