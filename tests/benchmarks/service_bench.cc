@@ -8,8 +8,11 @@
 // sherlockd runs the continuous pipeline at 10 Hz on the built-in breakfast scene throughout a-c.
 //
 //   service_bench [latency] [cli] [throughput] [rss]     (no argument: all four)
+// a and c each run twice in one run, the default config and then a comparison: a with the plan
+// cache off (queries.plan_cache 0), c with the query workers niced by 5, or both with
+// SHERLOCK_BENCH_YAML's config keys instead.
 // Environment: SHERLOCK_BENCH_DOMAIN (default 211), SHERLOCK_BENCH_QUERIES (default 3000),
-// SHERLOCK_BENCH_YAML (config keys for every daemon but c's baseline, to compare settings).
+// SHERLOCK_BENCH_YAML (config keys for the compared daemons of a and c and for b and d).
 
 #include <fcntl.h>
 #include <signal.h>
@@ -177,8 +180,9 @@ std::pair<double, double> DdsperfRoundTripUs(int domain) {
   return {2 * Quantile(medians, 0.5), 2 * Quantile(p99s, 0.5)};
 }
 
-void Latency(int domain) {
-  Daemon daemon(domain, 10, BenchYaml());
+// `extra_yaml` and `label`: the daemon's config beyond the defaults, and how the figures name it.
+void Latency(int domain, const std::string& extra_yaml, const char* label) {
+  Daemon daemon(domain, 10, extra_yaml);
   auto c = ConnectWarm(domain);
   const int n = EnvInt("SHERLOCK_BENCH_QUERIES", 3000);
   std::vector<double> us;
@@ -193,7 +197,8 @@ void Latency(int domain) {
   }
   const auto [rtt, rtt_p99] = DdsperfRoundTripUs(domain + 1);
   const double median = Quantile(us, 0.5), p99 = Quantile(us, 0.99);
-  std::printf("a. detect from the belief state, warm client, %d queries (%d failed):\n", n, failed);
+  std::printf("a. detect from the belief state, warm client, %s, %d queries (%d failed):\n", label,
+              n, failed);
   std::printf("  median %.1f us, p99 %.1f us (target p99 < 1000 us)\n", median, p99);
   std::printf("  ddsperf ping/pong round trip (2 x printed): median %.1f us, p99 %.1f us\n", rtt,
               rtt_p99);
@@ -344,13 +349,19 @@ int main(int argc, char** argv) {
   if (parts.empty()) parts = {"latency", "cli", "throughput", "rss"};
   const int domain = EnvInt("SHERLOCK_BENCH_DOMAIN", 211);
   setvbuf(stdout, nullptr, _IOLBF, 0);
-  if (parts.count("latency")) Latency(domain);
+  const char* yaml = std::getenv("SHERLOCK_BENCH_YAML");
+  if (parts.count("latency")) {
+    // The default config, then the same with every query planned (the plan cache off), or with
+    // SHERLOCK_BENCH_YAML's keys when given.
+    Latency(domain, "", "default config");
+    Latency(domain, yaml != nullptr ? BenchYaml() : "queries: {plan_cache: 0}\n",
+            yaml != nullptr ? yaml : "plan cache off");
+  }
   if (parts.count("cli")) Cli(domain);
   if (parts.count("throughput")) {
     // The default config, then the same with the query workers niced (queries.nice), or with
     // SHERLOCK_BENCH_YAML's keys when given: the loop's rate under the flood compared in one run.
     Throughput(domain, "", "default config (query workers at the daemon's nice)");
-    const char* yaml = std::getenv("SHERLOCK_BENCH_YAML");
     Throughput(domain, yaml != nullptr ? BenchYaml() : "queries: {nice: 5}\n",
                yaml != nullptr ? yaml : "query workers niced by 5");
   }
