@@ -16,18 +16,23 @@ constexpr float kTopHeightClose_m = 0.015f;  // tops this close need no colour a
 constexpr float kColourAgreement = 70.f;     // Euclidean distance of mean RGB, 0..255
 constexpr float kMaxGap_m = 0.3f;
 constexpr double kMinRowShare = 0.4;
+// Most rows where the gap between the parts shows something further away than both of them: one
+// solid object there would hide it. Two products of a shelf row seen past the one in front of them
+// and through the slots either side of it.
+constexpr double kMaxSeeThroughShare = 0.2;
 constexpr int kMinRows = 3;
 constexpr float kFootprintShare = 1.5f;  // centres closer than this share of the summed radii
 constexpr float kRimAgreement_m = 0.02f;
 constexpr float kMaxObjectRadius_m = 0.15f;  // OrganizedClusters' max_footprint_radius_m default
 
-// Share of the rows both parts cover where `left` and `right` are separated by an occluder.
+// Whether, on enough of the rows both parts cover, `left` and `right` are separated by an
+// occluder, and on few of them the gap between them shows what lies behind them both.
 bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
                      const ClusterPart& right) {
   const int r0 = std::max(left.row_min, right.row_min), r1 = std::min(left.row_max, right.row_max);
   const int smaller = std::min(left.row_max - left.row_min, right.row_max - right.row_min) + 1;
   if (r1 - r0 + 1 < std::max(kMinRows, smaller / 3)) return false;
-  int checked = 0, split = 0;
+  int checked = 0, split = 0, see_through = 0;
   for (int r = r0; r <= r1; r += 2) {
     const int xa = left.max_x[r - left.row_min], xb = right.min_x[r - right.row_min];
     if (xa < 0 || xb < 0) continue;
@@ -37,7 +42,8 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
     const Eigen::Vector3f& pb = cloud.at(xb, r);
     if (std::abs(pa.z() - pb.z()) > kEdgeDepthAgreement_m || (pa - pb).norm() > kMaxGap_m) continue;
     const float front_z = std::min(pa.z(), pb.z()) - kInFrontMargin_m;
-    int front = 0, behind = 0;
+    const float beyond_z = std::max(pa.z(), pb.z()) + kInFrontMargin_m;
+    int front = 0, behind = 0, beyond = 0;
     for (int x = xa + 1; x < xb; ++x) {
       const Eigen::Vector3f& p = cloud.at(x, r);
       if (!OrganizedCloud::Valid(p)) continue;
@@ -45,11 +51,14 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
         ++front;
       } else {
         ++behind;
+        if (p.z() > beyond_z) ++beyond;
       }
     }
     if (front > 0 && 3 * behind <= front) ++split;
+    if (beyond >= 2) ++see_through;  // one pixel may be a mixed edge
   }
-  return checked > 0 && split >= kMinRows && split >= kMinRowShare * checked;
+  return checked > 0 && split >= kMinRows && split >= kMinRowShare * checked &&
+         see_through <= kMaxSeeThroughShare * checked;
 }
 
 constexpr float kChromaAgreement = 0.035f;  // normalised r, g distance of one object's parts
