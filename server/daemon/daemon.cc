@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <utility>
 
 #include "annotators/register.h"
 #include "client/dds/participant.h"
@@ -109,9 +110,12 @@ struct Daemon::Impl {
     // Only what is durable is published: a subscriber never sees an object that a restart after
     // SIGKILL would not bring back.
     if (durable.ok()) PublishWorld();
+    // The Cas it replaces is freed after the lock, so that a query never waits for its
+    // megabytes of views to be unmapped.
+    std::shared_ptr<const Cas> replaced;
     {
       std::lock_guard lock(latest_mu);
-      latest.cas = cas;
+      replaced = std::exchange(latest.cas, cas);
       latest.assignments = update.assignments;
     }
     {

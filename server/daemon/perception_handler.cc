@@ -72,13 +72,19 @@ Result<FoundObjects> PerceptionHandler::Find(const std::string& text, const quer
 Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
                                                     const query::Description& description,
                                                     std::vector<kb::CandidateObject> believed) {
-  const LatestAnalysis latest = context_.latest();
-  if (latest.cas == nullptr) return Unavailable("no frame has been analysed yet");
   FoundObjects found;
   found.source = "belief state";
   if (!NeedsExperts(plan)) {
+    // Whether a frame was analysed, without a reference to the latest Cas: holding one, this
+    // worker could be the one to drop it after the loop moved on, and free its megabytes of
+    // views before answering (a tail of the belief state's answers).
+    if (context_.wait_for_frame(0, std::chrono::milliseconds(0)) == 0) {
+      return Unavailable("no frame has been analysed yet");
+    }
     found.candidates = std::move(believed);
   } else {
+    const LatestAnalysis latest = context_.latest();
+    if (latest.cas == nullptr) return Unavailable("no frame has been analysed yet");
     SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run,
                               RunPlanned(*context_.registry, *context_.executor, plan,
                                          *context_.continuous, *latest.cas, "planned"));
