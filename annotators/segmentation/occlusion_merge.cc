@@ -10,7 +10,10 @@ namespace sherlock {
 namespace {
 
 constexpr float kInFrontMargin_m = 0.02f;  // the occluder is at least this much nearer
-constexpr float kEdgeDepthAgreement_m = 0.06f;
+// The two edges either side of the occluder lie on one surface: on the mOSD learn scenes the joined
+// halves' edges differ by 2 cm at most (mean over their rows); two cans one facing apart on a shelf
+// floor, 6.6 cm one behind the other, by 4 cm and more.
+constexpr float kEdgeDepthAgreement_m = 0.03f;
 constexpr float kTopHeightAgreement_m = 0.04f;
 constexpr float kTopHeightClose_m = 0.015f;  // tops this close need no colour agreement
 constexpr float kColourAgreement = 70.f;     // Euclidean distance of mean RGB, 0..255

@@ -28,8 +28,11 @@ namespace {
 // back panel that a wall used to swallow). Session 5 stopped joining products of one shelf floor
 // seen past the one in front of them (recall 0.72 -> 0.82, precision 0.79 -> 0.81); size fell from
 // 0.81 to 0.78 because some of the cans now found hold the tops of those behind them (62 objects of
-// the right size against 56 before).
-constexpr double kRecallFloor = 0.82, kPrecisionFloor = 0.80, kShapeFloor = 0.86, kSizeFloor = 0.78;
+// the right size against 56 before). Edges either side of an occluder 3 cm apart in depth at most
+// (was 6): recall 0.82 -> 0.875, precision 0.806 -> 0.816; shape 0.86 -> 0.83 and size 0.785 ->
+// 0.76 as the cans found hold the tops of those behind them (70 shapes and 64 sizes right against
+// 68 and 62).
+constexpr double kRecallFloor = 0.87, kPrecisionFloor = 0.81, kShapeFloor = 0.83, kSizeFloor = 0.76;
 
 // Held-out seeds only (kSyntheticHeldOutSeeds); the rule for which objects count is
 // VisibilityRule's (3 cm and more, 200 visible px, half of it in view). `sherlock evaluate
@@ -62,8 +65,7 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
 // The cans of the shelf's third floor stand in facings of different depth between separators:
 // two cans seen either side of a nearer one, past it and through the slots beside it, are two
 // objects, not one object split by an occluder (they were joined, and the row with them, into a
-// hypothesis matching none of them). Tuning seeds; on 101 the cans still merge (no see-through
-// gap between can#4 and can#6).
+// hypothesis matching none of them). Tuning seeds only.
 TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
   auto spec =
       LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
@@ -71,7 +73,9 @@ TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   Executor executor;
-  auto report = EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, {102, 103});
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
   ASSERT_TRUE(report.ok()) << report.status();
   int cans = 0;
   for (const SyntheticObjectResult& o : report->objects) {
@@ -79,7 +83,7 @@ TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
     ++cans;
     EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
   }
-  EXPECT_GE(cans, 12) << "fewer front cans counted than the scene shows";
+  EXPECT_GE(cans, 18) << "fewer front cans counted than the scene shows";
 }
 
 // The built-in breakfast scene with its own semantic map (config/maps/breakfast.yaml): every
