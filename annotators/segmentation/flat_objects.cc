@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "annotators/common/convex_polygon.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
 
@@ -12,6 +13,56 @@ namespace {
 Eigen::Vector2f Chroma(const Rgb8& p) {
   const float sum = std::max(1.f, static_cast<float>(p.r + p.g + p.b));
   return {p.r / sum, p.g / sum};
+}
+
+// Per-channel medians of every `step`th of `pixels`.
+Rgb8 MedianColour(const std::vector<int32_t>& pixels, const RgbImage& rgb, size_t step) {
+  std::vector<uint8_t> r, g, b;
+  for (size_t k = 0; k < pixels.size(); k += step) {
+    const Rgb8& p = rgb[pixels[k]];
+    r.push_back(p.r);
+    g.push_back(p.g);
+    b.push_back(p.b);
+  }
+  auto median = [](std::vector<uint8_t>& v) -> uint8_t {
+    if (v.empty()) return 0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return {median(r), median(g), median(b)};
+}
+
+// The pixels that lie on `plane`: its inliers, and the points inside its hull up to
+// `max_height_m` above it. A flat thing is about as high as SupportPlanes' inlier distance (the
+// knife's 1.2 cm against 1.2 cm): sensor noise puts some of its pixels among the inliers and
+// others not, and the inliers alone leave it in pieces or miss it.
+std::vector<int32_t> PixelsOnSupport(const SupportPlane& plane, const OrganizedCloud& cloud,
+                                     int width, float max_height_m) {
+  std::vector<cv::Point2f> hull;
+  for (const Eigen::Vector2f& v : plane.hull_uv_m) hull.emplace_back(v.x(), v.y());
+  const ConvexPolygon inside(hull);
+  std::vector<int32_t> out;
+  out.reserve(plane.inlier_pixels.size() * 11 / 10);
+  size_t next_inlier = 0;
+  for (int y = plane.roi.y; y < plane.roi.y + plane.roi.height; ++y) {
+    for (int x = plane.roi.x; x < plane.roi.x + plane.roi.width; ++x) {
+      const int32_t i = y * width + x;
+      while (next_inlier < plane.inlier_pixels.size() && plane.inlier_pixels[next_inlier] < i) {
+        ++next_inlier;
+      }
+      if (next_inlier < plane.inlier_pixels.size() && plane.inlier_pixels[next_inlier] == i) {
+        out.push_back(i);
+        continue;
+      }
+      const Eigen::Vector3f& p_C = cloud.points_C[i];
+      if (!OrganizedCloud::Valid(p_C)) continue;
+      const float height_m = plane.HeightOf(p_C);
+      if (height_m <= 0.f || height_m > max_height_m) continue;
+      const Eigen::Vector2f uv = plane.PlaneCoordinates(p_C);
+      if (inside.InsideOrOn({uv.x(), uv.y()})) out.push_back(i);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -34,7 +85,9 @@ const AnnotatorDescriptor& FlatObjectsAnnotator::Descriptor() {
                      {"min_pixels", ParameterType::kInt, int64_t{120}, "smallest flat object"},
                      {"max_pixels", ParameterType::kInt, int64_t{20000}, "largest flat object"},
                      {"clearance_px", ParameterType::kInt, int64_t{6},
-                      "components this close to an existing hypothesis are its base or shadow"}},
+                      "components this close to an existing hypothesis are its base or shadow"},
+                     {"max_height_m", ParameterType::kDouble, 0.025,
+                      "points this high above a support (or less) lie on it, metres"}},
       .cost_ms = 2.0,
   };
   return d;
@@ -45,7 +98,8 @@ FlatObjectsAnnotator::FlatObjectsAnnotator(const ParameterMap& params)
       dark_ratio_(params.GetDouble("dark_ratio")),
       min_pixels_(static_cast<int>(params.GetInt("min_pixels"))),
       max_pixels_(static_cast<int>(params.GetInt("max_pixels"))),
-      clearance_px_(static_cast<int>(params.GetInt("clearance_px"))) {}
+      clearance_px_(static_cast<int>(params.GetInt("clearance_px"))),
+      max_height_m_(params.GetDouble("max_height_m")) {}
 
 Status FlatObjectsAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto rgb = cas.View<RgbImage>(kRgbView);
@@ -55,9 +109,19 @@ Status FlatObjectsAnnotator::Process(Cas& cas, const RunContext& context) {
     return FailedPrecondition("FlatObjects: needs the rgb, cloud and planes views");
   }
   const int w = rgb->width(), h = rgb->height();
+  // Pixels of a hypothesis, and near one (its base or shadow), are not flat things of their own;
+  // but a hypothesis may have swallowed a flat thing lying beside it (3D clustering joins the top
+  // of a knife, a few hundred pixels, to the plate it lies next to): its pixels of a clearly
+  // other colour than the hypothesis's own stay candidates.
   cv::Mat taken = cv::Mat::zeros(h, w, CV_8U);
+  std::vector<int32_t> owner(static_cast<size_t>(w) * h, -1);
+  std::vector<Eigen::Vector2f> owner_chroma;
   for (const Hypothesis& hyp : cas.hypotheses()) {
-    for (int32_t i : hyp.pixels()) taken.data[i] = 1;
+    for (int32_t i : hyp.pixels()) {
+      taken.data[i] = 1;
+      owner[i] = static_cast<int32_t>(owner_chroma.size());
+    }
+    owner_chroma.push_back(Chroma(MedianColour(hyp.pixels(), *rgb, 3)));
   }
   if (clearance_px_ > 0) {
     cv::dilate(taken, taken,
@@ -70,25 +134,17 @@ Status FlatObjectsAnnotator::Process(Cas& cas, const RunContext& context) {
     const SupportPlane& plane = planes->planes[s];
     if (plane.inlier_pixels.empty()) continue;
     // The support's colour: per-channel medians of a sample of its inliers.
-    std::vector<uint8_t> r, g, b;
-    for (size_t k = 0; k < plane.inlier_pixels.size(); k += 7) {
-      const Rgb8& p = (*rgb)[plane.inlier_pixels[k]];
-      r.push_back(p.r);
-      g.push_back(p.g);
-      b.push_back(p.b);
-    }
-    auto median = [](std::vector<uint8_t>& v) {
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      return v[v.size() / 2];
-    };
-    const Rgb8 support_colour{median(r), median(g), median(b)};
+    const Rgb8 support_colour = MedianColour(plane.inlier_pixels, *rgb, 7);
     const Eigen::Vector2f support_chroma = Chroma(support_colour);
     const float support_brightness =
         static_cast<float>(support_colour.r + support_colour.g + support_colour.b);
     cv::Mat mask = cv::Mat::zeros(h, w, CV_8U);
-    for (int32_t i : plane.inlier_pixels) {
-      if (taken.data[i]) continue;
+    for (int32_t i : PixelsOnSupport(plane, *cloud, w, static_cast<float>(max_height_m_))) {
       const Rgb8& p = (*rgb)[i];
+      if (taken.data[i] &&
+          (owner[i] < 0 || (Chroma(p) - owner_chroma[owner[i]]).norm() <= chroma_distance)) {
+        continue;
+      }
       const float brightness = static_cast<float>(p.r + p.g + p.b);
       if ((Chroma(p) - support_chroma).norm() > chroma_distance ||
           brightness < dark_ratio_ * support_brightness) {

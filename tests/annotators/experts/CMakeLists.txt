@@ -15,3 +15,5 @@ sherlock_test(model_alignment_test SOURCES expert_scene.cc model_alignment_test.
               LIBS sherlock::annotators)
 sherlock_test(descriptor_planning_test SOURCES descriptor_planning_test.cc
               LIBS sherlock::kb sherlock::annotators)
+# The breakfast scene's knife (FlatObjects) and spoon, one hypothesis each on 20 unseen seeds.
+sherlock_test(flat_objects_test SOURCES expert_scene.cc flat_objects_test.cc LIBS sherlock::annotators)
