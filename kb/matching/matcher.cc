@@ -284,12 +284,59 @@ class MatchRun {
     return classes_.back().second;
   }
 
+  // The object's class is the asked one or below it; or the object, recognised as a class above
+  // the asked one, shows every visual property of a class below both (recognised CerealBox, green
+  // and of medium size: a KnusperHonig, so Food): the paper's expansion of a class to the visual
+  // properties of its subclasses, for what no recogniser names.
   Status CheckClass(AttributeCheck& out, const std::string& attribute, const std::string& wanted,
                     ClassId asked, const CandidateObject& c) {
     const auto cls = ObjectClass(c.class_name);
-    return Make(out, attribute, cls && kb_.IsSubClassOf(*cls, asked), wanted,
-                c.class_name.empty() ? std::string_view("no class") : c.class_name,
-                c.class_confidence);
+    if (!cls) return Make(out, attribute, false, wanted, "no class", c.class_confidence);
+    if (kb_.IsSubClassOf(*cls, asked)) {
+      return Make(out, attribute, true, wanted, c.class_name, c.class_confidence);
+    }
+    for (const Refinement& r : Refinements(*cls, asked)) {
+      if (!std::all_of(r.facts.begin(), r.facts.end(),
+                       [&](const VisualFact& f) { return Shows(c, f); })) {
+        continue;
+      }
+      return Make(out, attribute, true, wanted,
+                  detail_ ? c.class_name + ", a " + r.name + " by its looks" : std::string(),
+                  c.class_confidence);
+    }
+    return Make(out, attribute, false, wanted, c.class_name, c.class_confidence);
+  }
+
+  // A class below both an object's recognised class and an asked class, and the visual
+  // properties an object of the recognised class must show to be one.
+  struct Refinement {
+    std::string name;
+    std::vector<VisualFact> facts;
+  };
+
+  // The classes below `asked` and strictly below `recognised` with a visual property of their own
+  // (declared below `recognised`), cached per pair.
+  const std::vector<Refinement>& Refinements(ClassId recognised, ClassId asked) {
+    for (const auto& [key, list] : refinements_) {
+      if (key == std::pair{recognised, asked}) return list;
+    }
+    std::vector<Refinement> list;
+    for (ClassId sub : kb_.SelfAndSubClasses(asked)) {
+      if (sub == recognised || !kb_.IsSubClassOf(sub, recognised)) continue;
+      std::vector<VisualFact> facts = kb_.VisualProperties(sub);
+      const bool own = std::any_of(facts.begin(), facts.end(), [&](const VisualFact& f) {
+        return !kb_.IsSubClassOf(recognised, f.declared_on);
+      });
+      if (own) list.push_back({kb_.ontology().Class(sub).local_name, std::move(facts)});
+    }
+    refinements_.emplace_back(std::pair{recognised, asked}, std::move(list));
+    return refinements_.back().second;
+  }
+
+  // Whether the object's best value for the fact's attribute satisfies it.
+  bool Shows(const CandidateObject& c, const VisualFact& f) const {
+    const ScoredValue* best = c.Best(f.attribute);
+    return best != nullptr && kb_.ValueSatisfies(f.attribute, f.value, best->value);
   }
 
   Status Check(AttributeCheck& out, const query::Attribute& a, PreparedAttribute& p,
@@ -487,6 +534,7 @@ class MatchRun {
   const MatchOptions& o_;
   const std::vector<CandidateObject>& candidates_;
   std::vector<std::pair<std::string, std::optional<ClassId>>> classes_;
+  std::vector<std::pair<std::pair<ClassId, ClassId>, std::vector<Refinement>>> refinements_;
   std::unordered_map<const query::Description*, std::vector<size_t>> sets_;
   bool detail_ = false;
   std::unordered_map<std::string, Result<ClassId>> asked_;

@@ -154,6 +154,31 @@ TEST(MatcherTest, FoodNeedsTheAxiom) {
   EXPECT_THAT(Ids(MatchQuery("(detect (an object (type 'Box')))", without)), ElementsAre("kh"));
 }
 
+// A recogniser names the cereal box's kind (CerealBox) but not its brand: a green box of medium
+// size recognised as a CerealBox is a KnusperHonig by its looks, and so Food; a red one is not.
+TEST(MatcherTest, ARecognisedClassIsRefinedByTheVisualPropertiesOfItsSubclasses) {
+  auto green = Object("box-g", "CerealBox", {0.0, 0.4, 0.96}, {0.155, 0.076, 0.225});
+  green.symbols = {
+      {"color", {{"green", 0.8}}}, {"shape", {{"box", 0.9}}}, {"size", {{"medium", 1.0}}}};
+  auto red = green;
+  red.id = "box-r";
+  red.symbols["color"] = {{"red", 0.8}};
+  auto small = green;
+  small.id = "box-s";
+  small.symbols["size"] = {{"small", 1.0}};
+  const std::vector<CandidateObject> world = {green, red, small};
+  EXPECT_THAT(Ids(MatchQuery("(detect (an object (class 'KnusperHonig')))", Kb(), world)),
+              ElementsAre("box-g"));
+  EXPECT_THAT(Ids(MatchQuery("(detect (an object (type 'Food')))", Kb(), world)),
+              ElementsAre("box-g"));
+  EXPECT_THAT(Ids(MatchQuery("(detect (an object (type 'CerealBox')))", Kb(), world)),
+              ElementsAre("box-g", "box-r", "box-s"));
+  auto r = MatchQuery("(detect (an object (type 'Food')))", Kb(), world);
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_EQ(r->matches.size(), 1u);
+  EXPECT_EQ(r->matches[0].checks[0].had, "CerealBox, a KnusperHonig by its looks");
+}
+
 TEST(MatcherTest, Negation) {
   EXPECT_THAT(Ids(MatchQuery("(detect (a container (not (shape round)) (not (type 'Pot'))))")),
               ElementsAre("glass-1", "kh"));  // equal confidence: by id
