@@ -181,6 +181,7 @@ class PlanBuilder {
   }
 
   Status Finish() {
+    SHERLOCK_RETURN_IF_ERROR(AddSpecialisedGenerators());
     SHERLOCK_RETURN_IF_ERROR(EnsureHypotheses());
     SHERLOCK_RETURN_IF_ERROR(Sort());
     AddContext();
@@ -481,6 +482,27 @@ class PlanBuilder {
 
   static bool MakesHypotheses(const AnnotatorDescriptor& d) {
     return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
+  }
+
+  // The general generators miss what a specialised one is made for (3D clusters do not see a
+  // knife lying flat, nor a glass without depth), even where a continuous annotator would
+  // describe it: a query that asks for a generator's speciality, itself or through a class's
+  // visual properties, plans that generator (annotator_knowledge.ttl).
+  Status AddSpecialisedGenerators() {
+    for (const AnnotatorDescriptor* d : p_.registry_.Descriptors()) {
+      if (!MakesHypotheses(*d) || Planned(d->name) || !CheckCapabilities(*d, "").ok()) continue;
+      for (const VisualFact& f : p_.kb_.SpecialisedFor(d->name)) {
+        const auto asked = std::find_if(asked_values_.begin(), asked_values_.end(), [&](auto& v) {
+          return v.first == f.attribute && p_.kb_.ValueSatisfies(v.first, f.value, v.second);
+        });
+        if (asked == asked_values_.end()) continue;
+        SHERLOCK_RETURN_IF_ERROR(Add(*d, d->name + " is made for (" + f.attribute + " " + f.value +
+                                             "), asked: (" + asked->first + " " + asked->second +
+                                             ")"));
+        break;
+      }
+    }
+    return Status::Ok();
   }
 
   // Per-hypothesis annotators need a hypothesis generator before them.

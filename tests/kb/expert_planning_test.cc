@@ -133,6 +133,26 @@ TEST(ExpertPlanning, HandlesByType) {
   EXPECT_THAT(plan->Format(), HasSubstr("HandleDetector recognises Handle"));
 }
 
+// The continuous pipeline's 3D clusters do not see a knife lying flat, though its Shape would
+// describe one: a query for flat things (itself, or through the class's visual properties) adds
+// the generator made for them beside it.
+TEST(ExpertPlanning, AGeneratorMadeForWhatIsAskedIsPlannedBesideTheContinuousOnes) {
+  for (const char* q :
+       {"(detect (an object (type 'Knife')))", "(detect (an object (type 'Cutlery')))",
+        "(detect (an object (shape flat)))"}) {
+    auto plan = PlanFor(q);
+    ASSERT_TRUE(plan.ok()) << q << ": " << plan.status();
+    EXPECT_THAT(plan->AnnotatorNames(), Contains("FlatObjects")) << q;
+    EXPECT_THAT(plan->AnnotatorNames(), Contains("OrganizedClusters")) << q;
+    EXPECT_THAT(plan->Format(),
+                HasSubstr("FlatObjects is made for (shape flat), asked: (shape flat)"))
+        << q;
+  }
+  auto round = PlanFor("(detect (an object (shape round)))");
+  ASSERT_TRUE(round.ok()) << round.status();
+  EXPECT_THAT(round->AnnotatorNames(), Not(Contains("FlatObjects")));
+}
+
 TEST(ExpertPlanning, CapsAndLidsOfContainers) {
   auto cap = PlanFor("(inspect #b-1 :cap)", {Object("b-1", "ReagentBottle")});
   ASSERT_TRUE(cap.ok()) << cap.status();
