@@ -58,7 +58,9 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
       const Eigen::Vector2f q = plane->PlaneCoordinates(p);
       uv.emplace_back(q.x(), q.y());
     }
-    if (uv.size() < 3) continue;
+    // Nothing of it above the support (a drawer's handle, below the counter top): it does not
+    // stand there, and a box on the support would put it where it is not.
+    if (uv.size() < 3 || top <= 0.f) continue;
     const cv::RotatedRect rect = cv::minAreaRect(uv);
     const float angle = static_cast<float>(rect.angle * M_PI / 180.0);
     const Eigen::Vector3f x_C =

@@ -66,6 +66,15 @@ std::vector<CandidateObject> CandidatesFromCas(const Cas& cas) {
         c.X_WO = *X_WC * pose->X_CO;
       }
     }
+    // Without a box or a pose (a glass: no depth inside its outline) an object is where its
+    // generator put it.
+    if (!c.X_WO && X_WC) {
+      if (const auto* cluster = h.Get<Cluster>()) {
+        Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+        X_WO.translation() = *X_WC * cluster->centroid_C;
+        c.X_WO = X_WO;
+      }
+    }
     if (const auto* location = h.Get<Location>()) {
       c.region = location->region;
       c.region_category = location->category;

@@ -124,5 +124,19 @@ TEST(CandidatesFromCasTest, ABareColourWordWithoutSharesStillCounts) {
   EXPECT_EQ(candidates[0].quantities.count("width"), 0u);
 }
 
+// A glass has no depth inside its outline, so no box: it stands where TransparentObjects put its
+// foot (the Cluster's centroid).
+TEST(CandidatesFromCasTest, WithoutABoxAnObjectIsAtItsClustersCentroid) {
+  Cas cas(FrameLookingDown(true));
+  Cluster cluster;
+  cluster.centroid_C = {0.1, 0.2, 0.8};
+  cas.AddHypothesis({1}).Add(cluster);
+  const auto candidates = CandidatesFromCas(cas);
+  ASSERT_EQ(candidates.size(), 1u);
+  ASSERT_TRUE(candidates[0].X_WO.has_value());
+  EXPECT_TRUE(candidates[0].X_WO->translation().isApprox(Eigen::Vector3d(0.6, -0.2, 0.2), 1e-9))
+      << candidates[0].X_WO->translation().transpose();
+}
+
 }  // namespace
 }  // namespace sherlock::kb
