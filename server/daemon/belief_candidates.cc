@@ -57,4 +57,19 @@ std::vector<kb::CandidateObject> CandidatesFromSnapshot(const WorldSnapshot& sna
   return out;
 }
 
+SnapshotCandidates::Candidates SnapshotCandidates::Of(
+    std::shared_ptr<const WorldSnapshot> snapshot) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (snapshot == snapshot_) return candidates_;
+  }
+  // Made outside the lock: workers asking about the current snapshot meanwhile are not held up.
+  auto made =
+      std::make_shared<const std::vector<kb::CandidateObject>>(CandidatesFromSnapshot(*snapshot));
+  std::lock_guard<std::mutex> lock(mutex_);
+  snapshot_ = std::move(snapshot);
+  candidates_ = made;
+  return made;
+}
+
 }  // namespace sherlock

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "engine/belief/world_snapshot.h"
@@ -23,6 +25,24 @@ class SnapshotBeliefs final : public kb::BelievedObjects {
 
  private:
   std::vector<kb::CandidateObject> objects_;
+};
+
+/// The candidates (CandidatesFromSnapshot, disappeared objects left out) of the latest snapshot
+/// asked for, made once per snapshot instead of once per query: remaking them was 52% of the
+/// instructions of a detect answered from the belief state (callgrind, issue 8), and the belief
+/// state publishes a new snapshot only once per frame.
+/// Thread-safety: Of() may be called concurrently (the query workers share one).
+class SnapshotCandidates {
+ public:
+  using Candidates = std::shared_ptr<const std::vector<kb::CandidateObject>>;
+  /// REQUIRES: `snapshot` is not null.
+  Candidates Of(std::shared_ptr<const WorldSnapshot> snapshot);
+
+ private:
+  std::mutex mutex_;
+  // The snapshot is held so that a newer one can never be mistaken for it by its address.
+  std::shared_ptr<const WorldSnapshot> snapshot_;  // guarded by mutex_
+  Candidates candidates_;                          // guarded by mutex_
 };
 
 }  // namespace sherlock

@@ -63,15 +63,15 @@ PlanCache::Entry PerceptionHandler::PlanOf(const std::string& text, const query:
 
 Result<FoundObjects> PerceptionHandler::Find(const std::string& text, const query::Query& query,
                                              const query::Description& description) {
-  std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
-  const PlanCache::Entry plan = PlanOf(text, query, believed);
+  SnapshotCandidates::Candidates believed = believed_.Of(context_.belief->Snapshot());
+  const PlanCache::Entry plan = PlanOf(text, query, *believed);
   if (!plan->ok()) return plan->status();
   return FindPlanned(**plan, description, std::move(believed));
 }
 
 Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
                                                     const query::Description& description,
-                                                    std::vector<kb::CandidateObject> believed) {
+                                                    SnapshotCandidates::Candidates believed) {
   FoundObjects found;
   found.source = "belief state";
   if (!NeedsExperts(plan)) {
@@ -92,11 +92,12 @@ Result<FoundObjects> PerceptionHandler::FindPlanned(const kb::Plan& plan,
       std::fprintf(stderr, "sherlockd: planned pipeline: %s\n",
                    run.report.FirstError().ToString().c_str());
     }
-    found.candidates = kb::CandidatesFromCas(*run.cas);
-    AdoptBeliefIds(found.candidates, believed);
+    std::vector<kb::CandidateObject> planned = kb::CandidatesFromCas(*run.cas);
+    AdoptBeliefIds(planned, *believed);
+    found.candidates = std::make_shared<const std::vector<kb::CandidateObject>>(std::move(planned));
     found.source = "planned pipeline (" + std::to_string(run.annotators) + " annotators)";
   }
-  SHERLOCK_ASSIGN_OR_RETURN(auto match, context_.matcher->Match(description, found.candidates));
+  SHERLOCK_ASSIGN_OR_RETURN(auto match, context_.matcher->Match(description, *found.candidates));
   found.ranked = match.matches;
   std::stable_sort(found.ranked.begin(), found.ranked.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
@@ -112,7 +113,8 @@ void PerceptionHandler::Detect(const std::string& text, const query::Query& quer
     return;
   }
   for (const auto& m : found->ranked) {
-    if (!sink.Send(ToAnswer(found->candidates[m.index], m.confidence))) return;  // the client left
+    if (!sink.Send(ToAnswer((*found->candidates)[m.index], m.confidence)))
+      return;  // the client left
   }
   if (found->ranked.empty()) {
     sink.Finish(Status(StatusCode::kOk, found->explanation + " (from the " + found->source + ")"));
@@ -186,8 +188,8 @@ void PerceptionHandler::Count(const std::string& text, const query::TaskQuery& t
   // One plan: a count's plan without a counting expert is the plan of a detect of the target.
   query::Query count;
   count.body = task;
-  std::vector<kb::CandidateObject> believed = CandidatesFromSnapshot(*context_.belief->Snapshot());
-  const PlanCache::Entry plan = PlanOf(text, count, believed);
+  SnapshotCandidates::Candidates believed = believed_.Of(context_.belief->Snapshot());
+  const PlanCache::Entry plan = PlanOf(text, count, *believed);
   if (!plan->ok()) {
     sink.Finish(plan->status());
     return;
@@ -203,7 +205,7 @@ void PerceptionHandler::Count(const std::string& text, const query::TaskQuery& t
   }
   int n = 0;
   for (const auto& m : found->ranked) {
-    const kb::CandidateObject& c = found->candidates[m.index];
+    const kb::CandidateObject& c = (*found->candidates)[m.index];
     if (*region) {
       if (!c.X_WO) continue;
       const Eigen::Vector3d p = c.X_WO->translation();

@@ -8,6 +8,7 @@
 #include "engine/pipeline/executor.h"
 #include "kb/matching/matcher.h"
 #include "kb/planning/planner.h"
+#include "server/daemon/belief_candidates.h"
 #include "server/daemon/plan_cache.h"
 #include "server/daemon/task_registry.h"
 #include "server/service/query_handler.h"
@@ -44,7 +45,7 @@ struct PerceptionContext {
 
 /// The matches of a description, ranked by confidence, and where they came from.
 struct FoundObjects {
-  std::vector<kb::CandidateObject> candidates;
+  SnapshotCandidates::Candidates candidates;  // never null
   std::vector<kb::ObjectMatch> ranked;
   std::string source;       // "belief state" or "planned pipeline (N annotators)"
   std::string explanation;  // why nothing matched, when nothing did
@@ -110,9 +111,10 @@ class PerceptionHandler final : public QueryHandler {
   /// The matches of `description` among `believed`, or, when `plan` needs experts, among the
   /// hypotheses of its run on the latest frame (those near a believed object take its id).
   Result<FoundObjects> FindPlanned(const kb::Plan& plan, const query::Description& description,
-                                   std::vector<kb::CandidateObject> believed);
+                                   SnapshotCandidates::Candidates believed);
   PerceptionContext context_;
-  PlanCache plans_;  // detect's and count's, shared by the query workers
+  PlanCache plans_;              // detect's and count's, shared by the query workers
+  SnapshotCandidates believed_;  // of the latest snapshot, shared by the query workers
 };
 
 }  // namespace sherlock

@@ -18,11 +18,12 @@ add_dependencies(stale_source_test sherlockd sherlock)
 sherlock_test(query_sample_test SOURCES ../integration/daemon_process.cc query_sample_test.cc
               LIBS sherlock::service sherlock::client)
 # The daemon's threads meeting without DDS (the loop, the query executor, the belief state), for
-# the TSan stage; the loop's and the plan cache's source files are compiled in so that the test
-# needs no annotators.
+# the TSan stage; the loop's, the plan cache's and the snapshot candidates' source files are
+# compiled in so that the test needs no annotators.
 sherlock_test(concurrency_test
               SOURCES ../engine/pipeline/test_annotators.cc ${PROJECT_SOURCE_DIR}/server/daemon/continuous_loop.cc
-                      ${PROJECT_SOURCE_DIR}/server/daemon/plan_cache.cc concurrency_test.cc
+                      ${PROJECT_SOURCE_DIR}/server/daemon/plan_cache.cc
+                      ${PROJECT_SOURCE_DIR}/server/daemon/belief_candidates.cc concurrency_test.cc
               LIBS sherlock::belief sherlock::engine)
 # Samples DDS rejects (beyond the wire's bounds) leave the daemon unhurt. Written through a
 # looser copy of the wire types: the test links no other Sherlock DDS code (same symbol names).

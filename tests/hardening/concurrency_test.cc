@@ -2,19 +2,22 @@
 // TSan): query workers read the continuous loop's latest Cas and stats and swap its pipeline
 // while it runs; several query workers run planned pipelines on one Executor at once; query
 // workers read belief-state snapshots and add inspect results while the loop integrates and
-// persists; query workers share one cache of planned pipelines.
+// persists; query workers share one cache of planned pipelines and the candidates of the latest
+// belief-state snapshot.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <vector>
 
 #include "../engine/pipeline/test_annotators.h"
 #include "engine/belief/belief_state.h"
 #include "engine/pipeline/executor.h"
+#include "server/daemon/belief_candidates.h"
 #include "server/daemon/continuous_loop.h"
 #include "server/daemon/plan_cache.h"
 
@@ -178,6 +181,65 @@ TEST(PlanCacheConcurrency, QueryWorkersShareOneCache) {
   EXPECT_LE(cache.size(), cache.capacity());
   EXPECT_EQ(cache.hits() + cache.misses(), static_cast<uint64_t>(kWorkers * kLookups));
   EXPECT_GT(cache.hits(), 0u);
+}
+
+// A snapshot of `n` confirmed objects obj-0 .. obj-<n-1>.
+std::shared_ptr<const WorldSnapshot> SnapshotOf(int n, uint64_t version) {
+  std::vector<std::shared_ptr<const BeliefObject>> objects;
+  for (int i = 0; i < n; ++i) {
+    auto o = std::make_shared<BeliefObject>();
+    o->id = "obj-" + std::to_string(i);
+    o->confirmed = true;
+    objects.push_back(std::move(o));
+  }
+  return std::make_shared<const WorldSnapshot>(std::move(objects), version, 0);
+}
+
+// The query workers' shared SnapshotCandidates: made once per snapshot (the same vector again
+// for the same snapshot, a new one for another), and right while a loop thread publishes new
+// snapshots and four workers ask about whichever is the latest.
+TEST(SnapshotCandidatesConcurrency, QueryWorkersShareTheCandidatesOfTheLatestSnapshot) {
+  SnapshotCandidates shared;
+  const auto two = SnapshotOf(2, 1), three = SnapshotOf(3, 2);
+  const SnapshotCandidates::Candidates first = shared.Of(two);
+  EXPECT_EQ(shared.Of(two), first);
+  ASSERT_EQ(first->size(), 2u);
+  EXPECT_EQ((*first)[1].id, "obj-1");
+  EXPECT_EQ(shared.Of(three)->size(), 3u);
+  EXPECT_EQ(shared.Of(two)->size(), 2u);
+
+  std::mutex latest_mu;
+  std::shared_ptr<const WorldSnapshot> latest = SnapshotOf(1, 3);
+  std::atomic<bool> stop{false};
+  std::atomic<int> wrong{0};
+  std::thread loop([&] {
+    for (uint64_t v = 4; !stop; ++v) {
+      auto next = SnapshotOf(static_cast<int>(v % 5) + 1, v);
+      std::lock_guard lock(latest_mu);
+      latest = std::move(next);
+    }
+  });
+  std::vector<std::thread> workers;
+  for (int t = 0; t < 4; ++t) {
+    workers.emplace_back([&] {
+      for (int i = 0; i < 2000; ++i) {
+        std::shared_ptr<const WorldSnapshot> snapshot;
+        {
+          std::lock_guard lock(latest_mu);
+          snapshot = latest;
+        }
+        const SnapshotCandidates::Candidates c = shared.Of(snapshot);
+        if (c->size() != snapshot->objects().size() ||
+            c->back().id != "obj-" + std::to_string(c->size() - 1)) {
+          ++wrong;
+        }
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  stop = true;
+  loop.join();
+  EXPECT_EQ(wrong, 0);
 }
 
 // Three objects 0.3 m apart, seen by a camera 1.5 m away (world z up).
