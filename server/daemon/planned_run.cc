@@ -27,6 +27,57 @@ Result<PlannedRun> RunWhole(const Registry& registry, Executor& executor, const 
   return run;
 }
 
+bool MakesHypotheses(const AnnotatorDescriptor& d) {
+  return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
+}
+
+// The continuous pipeline's per-hypothesis annotators that the plan sorts after one of its
+// experts' hypothesis generators: they describe what the generators add (colour, geometry,
+// shape, class), which the loop never saw.
+PipelineSpec DescribersOfNewHypotheses(const Registry& registry, const kb::Plan& plan,
+                                       const std::string& name) {
+  PipelineSpec describers;
+  describers.name = name + " (describing the experts' hypotheses)";
+  bool after_generator = false;
+  const PipelineSpec sorted = plan.ToPipelineSpec(name);
+  for (size_t i = 0; i < plan.steps.size() && i < sorted.steps.size(); ++i) {
+    const AnnotatorDescriptor* d = registry.Find(plan.steps[i].annotator);
+    if (d == nullptr) continue;
+    if (!plan.steps[i].from_continuous) {
+      after_generator = after_generator || MakesHypotheses(*d);
+    } else if (after_generator && d->per_hypothesis && d->kind == AnnotatorKind::kAnnotator) {
+      describers.steps.push_back(sorted.steps[i]);
+    }
+  }
+  return describers;
+}
+
+// Runs `describers` on the hypotheses of `cas` from `first` on, and on those alone: the loop's
+// own hypotheses keep their annotations and are not described twice.
+Status DescribeNewHypotheses(const Registry& registry, Executor& executor,
+                             const PipelineSpec& describers,
+                             const std::vector<const AnnotatorDescriptor*>& already_run, Cas& cas,
+                             size_t first, FrameReport& report) {
+  if (describers.steps.empty() || cas.hypotheses().size() <= first) return Status::Ok();
+  auto pipeline = Pipeline::Build(registry, describers, already_run);
+  if (!pipeline.ok()) return pipeline.status().WithContext(describers.name);
+  Cas added(cas);
+  std::vector<Hypothesis> fresh;
+  for (size_t i = first; i < cas.hypotheses().size(); ++i) {
+    const Hypothesis& h = cas.hypotheses()[i];
+    fresh.emplace_back(static_cast<int>(fresh.size()), h.pixels(), h.roi());
+    fresh.back().annotations() = h.annotations();
+  }
+  added.hypotheses() = std::move(fresh);
+  const FrameReport described = executor.Run(*pipeline, added);
+  report.steps.insert(report.steps.end(), described.steps.begin(), described.steps.end());
+  report.total_ms += described.total_ms;
+  for (size_t k = 0; k < added.hypotheses().size(); ++k) {
+    cas.hypotheses()[first + k].annotations() = added.hypotheses()[k].annotations();
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
@@ -71,7 +122,11 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
     }
     run.cas->hypotheses() = std::move(kept);
   }
+  const size_t loop_hypotheses = run.cas->hypotheses().size();
   run.report = executor.Run(*pipeline, *run.cas);
+  SHERLOCK_RETURN_IF_ERROR(
+      DescribeNewHypotheses(registry, executor, DescribersOfNewHypotheses(registry, plan, name),
+                            already_run, *run.cas, loop_hypotheses, run.report));
   run.annotators = plan.steps.size();
   return run;
 }

@@ -30,6 +30,9 @@ struct PlannedRun {
 /// all of them. A count by volume keeps none (its expert's hypotheses are the products counted),
 /// an inspect one (the object measured, so that ICP or a cylinder fit runs once, not once per
 /// object of the frame). `name` names the pipeline in errors ("planned", "count", "inspect").
+/// Hypotheses the experts add (FlatObjects' knife, TransparentObjects' glass) are then described
+/// by the continuous pipeline's per-hypothesis annotators the plan puts after their generator
+/// (colour, geometry, shape, class), on those hypotheses alone.
 /// When `latest` lacks a view the continuous pipeline makes (the loop cut the frame short) and
 /// no hypothesis is kept, the whole plan runs instead, on a fresh Cas of that frame.
 /// Fails when the experts cannot be built or a kept hypothesis is not in `latest`; the experts'

@@ -45,3 +45,8 @@ add_dependencies(replay_world_test sherlockd sherlock sherlock-record sherlock-r
 sherlock_test(inspect_experts_test SOURCES daemon_process.cc test_client.cc inspect_experts_test.cc
               LIBS sherlock::client sherlock::base LABELS integration)
 add_dependencies(inspect_experts_test sherlockd sherlock)
+# The paper's scenarios on built-in scenes, against their ground truth (issue 9). As task_test:
+# the sanitizer's annotator budget and Scaled() waits; it runs in the ASan stage.
+sherlock_test(scenario_test SOURCES daemon_process.cc test_client.cc scenario_test.cc
+              LIBS sherlock::client sherlock::base sherlock::engine LABELS integration)
+add_dependencies(scenario_test sherlockd)

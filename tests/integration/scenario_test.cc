@@ -1,0 +1,219 @@
+// The paper's scenarios (issue 9) end to end through sherlockd and the client library, on the
+// built-in scenes. Every expectation is the scene's ground truth (config/scenes/*.yaml, loaded
+// here as the daemon loads it): positions within a tolerance, classes; never an id or a count
+// the daemon happened to give. The bottle's opening (the chemistry lab's pipetting) is
+// InspectExpertsTest's; the supermarket's scan and count are TaskTest's.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "daemon_process.h"
+#include "engine/scene/builtin_scenes.h"
+#include "sherlock/client.h"
+#include "test_client.h"
+
+namespace sherlock {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::BinaryPath;
+using testing::ChildProcess;
+using testing::LoopConfig;
+using testing::Scaled;
+using testing::TestDomain;
+using testing::WriteConfig;
+
+// The continuous pipeline with the classifier (config/models/scenes-rf.yml), so that the belief
+// state knows each object's class. Task-specific experts (FlatObjects, TransparentObjects,
+// HandleDetector) are not in it: the planner adds them for the queries that need them.
+std::string ClassifyingPipeline() {
+  const std::string path = testing::TempPath("sherlock-scenario-pipeline");
+  std::ofstream(path) << "name: classifying\nannotators:\n"
+                      << "  - DepthToCloud\n  - OrganizedNormals\n  - SupportPlanes\n"
+                      << "  - OrganizedClusters\n  - Color\n  - Geometry\n  - Shape\n"
+                      << "  - VfhDescriptor\n  - Classifier\n";
+  return path;
+}
+
+// sherlockd on a built-in scene's default view, and the scene as its ground truth.
+struct Scenario {
+  explicit Scenario(const std::string& scene_name)
+      : domain(TestDomain()),
+        process({BinaryPath("sherlockd"), "--config",
+                 WriteConfig("source: {type: scene, scene: " + scene_name +
+                             ", cached_frames: 2}\npipeline: " + ClassifyingPipeline() +
+                             "\nqueries: {workers: 2}\n" + LoopConfig(2)),
+                 "--domain", std::to_string(domain)}),
+        client(testing::Connect(domain)) {
+    auto loaded = LoadBuiltinScene(scene_name);
+    EXPECT_TRUE(loaded.ok()) << loaded.status();
+    if (loaded.ok()) scene = std::move(loaded).value();
+  }
+  // The ground truth's object `id`; the test fails when the scene has none.
+  const SceneObject& Truth(const std::string& id) {
+    const SceneObject* o = scene.FindObject(id);
+    EXPECT_NE(o, nullptr) << scene.name << " has no object " << id;
+    static const SceneObject none;
+    return o == nullptr ? none : *o;
+  }
+  int domain;
+  ChildProcess process;
+  std::unique_ptr<client::Client> client;
+  Scene scene;
+};
+
+// Distance in the counter's plane (x, y) between a pose and a ground-truth position.
+double PlanarDistance(const client::Pose& p, const Eigen::Vector3d& truth_W) {
+  return std::hypot(p.x - truth_W.x(), p.y - truth_W.y());
+}
+
+bool IsNear(const std::optional<client::Pose>& p, const SceneObject& truth, double tolerance_m) {
+  return p.has_value() && PlanarDistance(*p, truth.X_WO.translation()) < tolerance_m;
+}
+
+// The believed object (world topic) within `tolerance_m` of `truth`, once it is confirmed.
+std::optional<client::WorldObject> WaitForBelieved(client::Client& c, const SceneObject& truth,
+                                                   double tolerance_m = 0.05) {
+  for (const auto give_up = std::chrono::steady_clock::now() + Scaled(60s);
+       std::chrono::steady_clock::now() < give_up; std::this_thread::sleep_for(250ms)) {
+    const auto world = c.ReadWorld(Scaled(3s));
+    if (!world.ok()) continue;
+    for (const auto& o : world.value()) {
+      if (IsNear(o.pose_world, truth, tolerance_m)) return o;
+    }
+  }
+  return std::nullopt;
+}
+
+// "id (class) at x y" of every answer, for failure messages.
+std::string Describe(const client::QueryResult& r) {
+  std::string out = r.status_message;
+  for (const auto& o : r.objects) {
+    out += "\n  #" + o.id + " (" + o.class_name + ")";
+    if (o.pose_world) {
+      out += " at " + std::to_string(o.pose_world->x) + " " + std::to_string(o.pose_world->y) +
+             " " + std::to_string(o.pose_world->z);
+    }
+  }
+  return out;
+}
+
+// The green cereal box (a KnusperHonig, which the ontology says is a Cereal, so Food) answers
+// three descriptions of it, as one object; it is the only food on the table (the juice and the
+// milk are drinks).
+TEST(TableSettingScenario, TheGreenCerealBoxIsOneObjectByShapeAndColourByClassAndByType) {
+  Scenario s("breakfast");
+  ASSERT_NE(s.client, nullptr) << s.process.Output();
+  const SceneObject& cereal = s.Truth("cereal");
+  const auto believed = WaitForBelieved(*s.client, cereal);
+  ASSERT_TRUE(believed.has_value()) << "the cereal box was never believed\n" << s.process.Output();
+  for (const char* query :
+       {"(detect (an object (shape box) (color green)))",
+        "(detect (an object (class 'KnusperHonig')))", "(detect (an object (type 'Food')))"}) {
+    SCOPED_TRACE(query);
+    const client::QueryResult r = s.client->Query(query, Scaled(20s));
+    ASSERT_TRUE(r.ok()) << r.status_message;
+    ASSERT_EQ(r.objects.size(), 1u) << Describe(r);
+    EXPECT_EQ(r.objects[0].id, believed->id) << Describe(r);
+    EXPECT_TRUE(IsNear(r.objects[0].pose_world, cereal, 0.05)) << Describe(r);
+  }
+}
+
+// The glass (no depth inside its outline) and the knife (1.2 cm high) are below what the
+// continuous pipeline segments: the belief state has neither. A query for them plans the expert
+// that finds them (TransparentObjects, FlatObjects) and answers them where they are. "All
+// cutlery" by type is the knife and the spoon.
+TEST(TableSettingScenario, TheGlassAndTheKnifeAreFoundOnlyWhenAskedForAndAllCutleryByType) {
+  Scenario s("breakfast");
+  ASSERT_NE(s.client, nullptr) << s.process.Output();
+  const SceneObject& glass = s.Truth("glass");
+  const SceneObject& knife = s.Truth("knife");
+  const SceneObject& spoon = s.Truth("spoon");
+  // The belief state once it holds the objects the 3D clusters find (the cup beside them).
+  ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("cup")).has_value()) << s.process.Output();
+  const auto world = s.client->ReadWorld(Scaled(3s));
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  for (const auto& o : world.value()) {
+    EXPECT_FALSE(IsNear(o.pose_world, glass, 0.05)) << "the glass is believed: #" << o.id;
+    EXPECT_FALSE(IsNear(o.pose_world, knife, 0.05)) << "the knife is believed: #" << o.id;
+  }
+
+  const client::QueryResult glasses =
+      s.client->Query("(detect (an object (type 'Glass')))", Scaled(20s));
+  ASSERT_TRUE(glasses.ok()) << glasses.status_message;
+  EXPECT_NE(glasses.status_message.find("planned pipeline"), std::string::npos)
+      << glasses.status_message;
+  ASSERT_EQ(glasses.objects.size(), 1u) << Describe(glasses);
+  EXPECT_TRUE(IsNear(glasses.objects[0].pose_world, glass, 0.04)) << Describe(glasses);
+  EXPECT_EQ(glasses.objects[0].class_name, "Glass") << Describe(glasses);
+
+  // The knife, flat, where it lies. (The classifier of the continuous pipeline takes the spoon,
+  // 3.5 by 16 cm and as blue, for a knife too: the answer may hold it as well, and only it.)
+  const client::QueryResult knives =
+      s.client->Query("(detect (an object (type 'Knife')))", Scaled(20s));
+  ASSERT_TRUE(knives.ok()) << knives.status_message;
+  int at_knife = 0;
+  for (const auto& o : knives.objects) {
+    if (IsNear(o.pose_world, spoon, 0.04)) continue;
+    ASSERT_TRUE(IsNear(o.pose_world, knife, 0.04)) << "#" << o.id << ": " << Describe(knives);
+    ++at_knife;
+    EXPECT_EQ(o.class_name, "Knife") << Describe(knives);
+    EXPECT_EQ(o.Value("shape").value_or(""), "flat") << Describe(knives);
+  }
+  EXPECT_EQ(at_knife, 1) << Describe(knives);
+
+  // All cutlery: the knife and the spoon, one answer each, of a class below Cutlery.
+  const client::QueryResult cutlery =
+      s.client->Query("(detect (an object (type 'Cutlery')))", Scaled(20s));
+  ASSERT_TRUE(cutlery.ok()) << cutlery.status_message;
+  EXPECT_EQ(cutlery.objects.size(), 2u) << Describe(cutlery);
+  for (const SceneObject* t : {&knife, &spoon}) {
+    int near = 0;
+    for (const auto& o : cutlery.objects) {
+      if (!IsNear(o.pose_world, *t, 0.04)) continue;
+      ++near;
+      EXPECT_TRUE(o.class_name == "Knife" || o.class_name == "Spoon") << Describe(cutlery);
+    }
+    EXPECT_EQ(near, 1) << t->id << ": " << Describe(cutlery);
+  }
+}
+
+// The drawers under the counter are opened by their handles: a query for handles plans the
+// handle detector, whose answers are the ground truth's handles.
+TEST(TableSettingScenario, TheHandlesOfTheDrawers) {
+  Scenario s("breakfast");
+  ASSERT_NE(s.client, nullptr) << s.process.Output();
+  std::vector<Eigen::Vector3d> handles_W;
+  for (const auto& f : s.scene.furniture) {
+    if (f.class_name == "Handle") handles_W.push_back(f.X_WF.translation());
+  }
+  ASSERT_EQ(handles_W.size(), 3u) << "the breakfast counter has three drawers";
+  ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("cereal")).has_value()) << s.process.Output();
+  const client::QueryResult r =
+      s.client->Query("(detect (an object (type 'Handle')))", Scaled(20s));
+  ASSERT_TRUE(r.ok()) << r.status_message;
+  EXPECT_NE(r.status_message.find("planned pipeline"), std::string::npos) << r.status_message;
+  std::set<size_t> found;
+  for (const auto& o : r.objects) {
+    EXPECT_EQ(o.class_name, "Handle") << Describe(r);
+    ASSERT_TRUE(o.pose_world.has_value()) << Describe(r);
+    size_t nearest = 0;
+    double nearest_m = 1e9;
+    for (size_t k = 0; k < handles_W.size(); ++k) {
+      const double d = std::hypot(
+          o.pose_world->x - handles_W[k].x(),
+          std::hypot(o.pose_world->y - handles_W[k].y(), o.pose_world->z - handles_W[k].z()));
+      if (d < nearest_m) nearest_m = d, nearest = k;
+    }
+    EXPECT_LT(nearest_m, 0.04) << "#" << o.id << " is no handle: " << Describe(r);
+    EXPECT_TRUE(found.insert(nearest).second) << "two answers for one handle: " << Describe(r);
+  }
+  EXPECT_EQ(found.size(), handles_W.size()) << Describe(r);
+}
+
+}  // namespace
+}  // namespace sherlock
