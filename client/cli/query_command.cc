@@ -125,16 +125,24 @@ int RunStatusCommand(std::optional<uint32_t> domain, bool json, std::ostream& ou
   const client::Health& s = h.value();
   if (json) {
     nlohmann::json j{
-        {"loop_rate_hz", s.loop_rate_hz},     {"target_rate_hz", s.target_rate_hz},
-        {"frames_skipped", s.frames_skipped}, {"queue_depth", s.queue_depth},
-        {"source_state", s.source_state},     {"latest_frame_age_s", s.latest_frame_age_s}};
+        {"loop_rate_hz", s.loop_rate_hz},           {"target_rate_hz", s.target_rate_hz},
+        {"frames_skipped", s.frames_skipped},       {"queue_depth", s.queue_depth},
+        {"source_state", s.source_state},           {"latest_frame_age_s", s.latest_frame_age_s},
+        {"frames_incomplete", s.frames_incomplete}, {"disabled_annotators", s.disabled_annotators}};
     for (const auto& [name, ms] : s.annotator_median_ms) j["annotator_median_ms"][name] = ms;
     out << j.dump(2) << "\n";
     return kExitAnswered;
   }
   out << "loop: " << Fixed(s.loop_rate_hz, 1) << " Hz of " << Fixed(s.target_rate_hz, 1) << " Hz, "
-      << s.frames_skipped << " periods skipped\n"
-      << "source: " << s.source_state << ", latest frame " << Fixed(s.latest_frame_age_s, 2)
+      << s.frames_skipped << " periods skipped\n";
+  if (s.frames_incomplete > 0 || !s.disabled_annotators.empty()) {
+    out << "incomplete: " << s.frames_incomplete
+        << " frames kept from the belief state (hypotheses cut short)";
+    if (!s.disabled_annotators.empty()) out << "; disabled:";
+    for (const auto& name : s.disabled_annotators) out << " " << name;
+    out << "\n";
+  }
+  out << "source: " << s.source_state << ", latest frame " << Fixed(s.latest_frame_age_s, 2)
       << " s old\nqueries waiting: " << s.queue_depth << "\nannotators (median ms):\n";
   for (const auto& [name, ms] : s.annotator_median_ms) {
     out << "  " << std::left << std::setw(32) << name << Fixed(ms, 3) << "\n";

@@ -20,6 +20,10 @@ Expected<Health> Client::ReadHealth(std::chrono::milliseconds timeout) {
           h.annotator_median_ms.emplace_back(s.timings._buffer[i].name,
                                              s.timings._buffer[i].median_ms);
         }
+        h.frames_incomplete = s.frames_incomplete;
+        for (uint32_t i = 0; i < s.disabled_annotators._length; ++i) {
+          h.disabled_annotators.emplace_back(s.disabled_annotators._buffer[i]);
+        }
         return h;
       });
 }

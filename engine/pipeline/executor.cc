@@ -41,6 +41,20 @@ Status RunOne(const PipelineStep& step, Cas& cas, const RunContext& context) {
   }
 }
 
+// The first failure among the hypothesis generators and the steps they depend on, transitively.
+Status HypothesesStatus(const std::vector<PipelineStep>& steps, const FrameReport& report) {
+  std::vector<bool> needed(steps.size(), false);
+  for (size_t i = steps.size(); i-- > 0;) {  // dependencies are earlier steps
+    if (steps[i].descriptor->kind != AnnotatorKind::kAnnotator) needed[i] = true;
+    if (!needed[i]) continue;
+    for (int d : steps[i].depends_on) needed[d] = true;
+  }
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (needed[i] && !report.steps[i].status.ok()) return report.steps[i].status;
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 bool FrameReport::ok() const { return FirstError().ok(); }
@@ -174,6 +188,7 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
     start_ready();
   }
   // Every step has finished; no worker touches `report` or `cas` any more.
+  report.hypotheses = HypothesesStatus(steps, report);
   report.total_ms = MsSince(frame_start);
   return report;
 }

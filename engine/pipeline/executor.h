@@ -24,6 +24,10 @@ struct StepReport {
 struct FrameReport {
   std::vector<StepReport> steps;
   double total_ms = 0.0;
+  /// Ok when every hypothesis generator, and every step it depends on, ran to its end; otherwise
+  /// the first of their failures. A frame without it holds only some of what is in view (an
+  /// overrun cluster extractor leaves none): taken for the world, its objects would vanish.
+  Status hypotheses;
   bool ok() const;
   /// The first failing step's status, or ok.
   Status FirstError() const;

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <cstdio>
+#include <utility>
 
 namespace sherlock {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr size_t kWindow = 32;
+// One warning per this many incomplete frames: a disabled annotator makes one every period.
+constexpr uint64_t kWarnEveryIncomplete = 50;
 // An annotator that overruns its budget on this many frames in a row is disabled: one slow
 // frame is tolerated, a persistently slow annotator must not cost the loop its rate.
 constexpr int kDisableAfterOverruns = 5;
@@ -130,18 +134,35 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
   // A frame cut short by shutdown lacks the annotators that were told to stop: handed on, it
   // would read as a world without its objects (the belief state would mark them disappeared).
   if (stop.stop_requested()) return;
+  // Likewise a frame whose hypotheses are incomplete (an overrun or disabled cluster extractor):
+  // not evidence that the objects are gone, so the belief state and the queries keep the frame
+  // before it. Its timings still count: they show which annotator is too slow.
+  const bool complete = report.hypotheses.ok();
   std::shared_ptr<const Cas> done = std::move(cas);
-  if (consumer_) consumer_(done, report);
+  if (complete && consumer_) consumer_(done, report);
+  // The Cas this frame replaces is freed after mu_ is let go (declared before the lock): its
+  // megabytes of views must not hold up the queries that read freshness() under mu_.
+  std::shared_ptr<const Cas> replaced;
   std::lock_guard lock(mu_);
-  latest_ = done;
-  latest_at_ = Clock::now();
-  ++stats_.frames;
   stats_.source_state = "running";
   for (const auto& s : report.steps) {
     auto& v = recent_ms_[s.annotator];
     v.push_back(s.duration_ms);
     if (v.size() > kWindow) v.erase(v.begin());
   }
+  if (!complete) {
+    if (stats_.frames_incomplete++ % kWarnEveryIncomplete == 0) {
+      std::fprintf(stderr,
+                   "warning: frame kept from the belief state, its hypotheses are incomplete (%s); "
+                   "%llu such frames so far\n",
+                   report.hypotheses.message().c_str(),
+                   static_cast<unsigned long long>(stats_.frames_incomplete));
+    }
+    return;
+  }
+  replaced = std::exchange(latest_, std::move(done));
+  latest_at_ = Clock::now();
+  ++stats_.frames;
 }
 
 void ContinuousLoop::Run(const std::stop_token& stop) {

@@ -21,6 +21,8 @@ struct LoopStats {
   uint64_t frames = 0;
   uint64_t iterations = 0;  // finished iterations, frames or not: the supervisor's heartbeat
   uint64_t skipped = 0;     // periods missed because an iteration overran
+  uint64_t frames_incomplete =
+      0;  // kept from the belief state: hypotheses cut short (not in frames)
   std::string source_state = "starting";  // "running", "ended", "stalled: ...", or an error
   double latest_frame_age_s = -1;         // since the latest processed frame's stamp; -1: none
   double since_latest_frame_s = -1;       // since the loop finished its latest frame (steady clock)

@@ -291,6 +291,8 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
                               r.source_state = l.source_state;
                               r.latest_frame_age_s = l.latest_frame_age_s;
                               r.median_ms = l.median_ms;
+                              r.frames_incomplete = l.frames_incomplete;
+                              r.disabled_annotators = l.disabled_annotators;
                               return r;
                             }));
   SHERLOCK_ASSIGN_OR_RETURN(

@@ -1,7 +1,9 @@
 #include "server/service/health_publisher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -45,6 +47,15 @@ struct HealthPublisher::Impl {
     s.timings._maximum = s.timings._length = static_cast<uint32_t>(timings.size());
     s.timings._buffer = timings.data();
     s.timings._release = false;
+    s.frames_incomplete = static_cast<uint32_t>(r.frames_incomplete);
+    using Name = char[65];  // string<64>
+    const size_t n_disabled = std::min<size_t>(r.disabled_annotators.size(), 32);
+    const auto disabled = std::make_unique<Name[]>(n_disabled);
+    for (size_t i = 0; i < n_disabled; ++i) dds::CopyText(disabled[i], r.disabled_annotators[i]);
+    s.disabled_annotators._maximum = s.disabled_annotators._length =
+        static_cast<uint32_t>(n_disabled);
+    s.disabled_annotators._buffer = disabled.get();
+    s.disabled_annotators._release = false;
     dds_write(writer.get(), &s);
   }
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/base/result.h"
 
@@ -17,7 +18,9 @@ struct HealthReport {
   uint64_t queue_depth = 0;
   std::string source_state;
   double latest_frame_age_s = -1;
-  std::map<std::string, double> median_ms;  // per annotator
+  std::map<std::string, double> median_ms;       // per annotator
+  uint64_t frames_incomplete = 0;                // kept from the belief state: hypotheses cut short
+  std::vector<std::string> disabled_annotators;  // overran their budget; waiting for a retry
 };
 
 /// Publishes a HealthReport on the Status topic (transient-local: a late `sherlock status` sees

@@ -124,6 +124,46 @@ TEST(LoopConcurrency, AFrameCutShortByStopIsHandedToNobody) {
   EXPECT_EQ(loop.stats().frames, 0u);
 }
 
+// A frame whose cluster extractor overran holds fewer hypotheses than there are objects: given to
+// the belief state it would mark them disappeared (seen: the demo under ASan answered "no
+// candidate objects" once OrganizedClusters overran). Such frames go to nobody and are counted;
+// once the generator keeps its budget again, frames flow.
+TEST(LoopConcurrency, AFrameWhoseHypothesesWereCutShortIsHandedToNobody) {
+  testing::sleeper_returns_at_once = false;
+  const Pipeline own = Build({"SleepingGenerator", "MarkerX"});
+  Executor executor(2);
+  std::atomic<int> consumed{0};
+  ContinuousLoop loop(std::make_unique<TinySource>(), own, executor, 20.0, 30,
+                      [&](const std::shared_ptr<const Cas>& cas, const FrameReport& report) {
+                        EXPECT_TRUE(report.hypotheses.ok()) << report.hypotheses;
+                        EXPECT_EQ(cas->hypotheses().size(), 1u);
+                        ++consumed;
+                      });
+  const int starts_before = testing::sleeper_starts;
+  loop.Start();
+  auto give_up = std::chrono::steady_clock::now() + 30s;
+  // Two overruns, fewer than the five that disable it.
+  while (loop.stats().frames_incomplete < 2 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const LoopStats cut = loop.stats();
+  EXPECT_EQ(consumed, 0);
+  EXPECT_EQ(loop.latest(), nullptr);
+  testing::sleeper_returns_at_once = true;
+  EXPECT_GE(cut.frames_incomplete, 2u);
+  EXPECT_GE(testing::sleeper_starts - starts_before, 2);
+  EXPECT_EQ(cut.frames, 0u);
+  give_up = std::chrono::steady_clock::now() + 30s;
+  while (consumed < 3 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(5ms);
+  }
+  loop.Stop();
+  testing::sleeper_returns_at_once = false;
+  EXPECT_GE(consumed, 3);
+  EXPECT_NE(loop.latest(), nullptr);
+  EXPECT_EQ(loop.stats().frames, static_cast<uint64_t>(consumed));
+}
+
 TEST(ExecutorConcurrency, PlannedPipelinesOfSeveralQueriesShareOneExecutor) {
   const Pipeline p = Build({"FrameLevel", "Generator", "MarkerX", "MarkerY", "NeedsX"});
   Executor executor(2);

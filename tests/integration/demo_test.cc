@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <string>
+#include <vector>
 
 #include "daemon_process.h"
 
@@ -21,9 +22,14 @@ int CountOf(const std::string& text, const std::string& what) {
 }
 
 TEST(DemoTest, TheReadmeRunCommandAnswersEverySampleQuery) {
-  ChildProcess demo({"/bin/bash", SHERLOCK_SOURCE_DIR "/scripts/demo"},
-                    {"SHERLOCK_DEMO_EXIT=1", "SHERLOCK_DEMO_BUILD=" SHERLOCK_BINARY_DIR,
-                     "SHERLOCK_DDS_DOMAIN=" + std::to_string(TestDomain())});
+  std::vector<std::string> argv = {"/bin/bash", SHERLOCK_SOURCE_DIR "/scripts/demo"};
+  // The default config as it is; a sanitized build (several times slower) gets the sanitizer's
+  // rate and annotator budget, or its OrganizedClusters overruns the default 200 ms.
+  if (testing::TimeScale() > 1) {
+    argv.insert(argv.end(), {"--config", testing::WriteConfig(testing::LoopConfig(10))});
+  }
+  ChildProcess demo(argv, {"SHERLOCK_DEMO_EXIT=1", "SHERLOCK_DEMO_BUILD=" SHERLOCK_BINARY_DIR,
+                           "SHERLOCK_DDS_DOMAIN=" + std::to_string(TestDomain())});
   const int status = demo.Wait(180000);
   const std::string out = demo.Output();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << out;

@@ -65,6 +65,10 @@ struct Health {
   std::string source_state;
   double latest_frame_age_s = -1;
   std::vector<std::pair<std::string, double>> annotator_median_ms;
+  /// Frames kept from the belief state because their hypotheses were cut short (an annotator
+  /// overran its budget), and the annotators disabled for overrunning, waiting for a retry.
+  std::uint64_t frames_incomplete = 0;
+  std::vector<std::string> disabled_annotators;
 };
 
 struct ClientOptions {

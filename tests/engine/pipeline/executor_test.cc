@@ -106,6 +106,35 @@ TEST(ExecutorTest, AnnotatorPastItsDeadlineIsToldToStopAndTheFrameGoesOn) {
   EXPECT_NE(cas.hypotheses()[0].Get<testing::MarkX>(), nullptr);
 }
 
+TEST(ExecutorTest, AFrameSaysWhetherItsHypothesesAreComplete) {
+  testing::sleeper_returns_at_once = false;
+  Executor executor;
+  ExecutionOptions options;
+  options.step_timeout = std::chrono::milliseconds(50);
+  {  // A failing annotator that makes no hypotheses: the frame fails, its hypotheses are whole.
+    const Pipeline p = Build({"Generator", "Thrower", "Sleeper"});
+    Cas cas(TinyFrame());
+    const FrameReport report = executor.Run(p, cas, options);
+    EXPECT_FALSE(report.ok());
+    EXPECT_TRUE(report.hypotheses.ok()) << report.hypotheses;
+  }
+  {  // A generator told to stop: the first of its failures.
+    const Pipeline p = Build({"Generator", "SleepingGenerator", "MarkerX"});
+    Cas cas(TinyFrame());
+    const FrameReport report = executor.Run(p, cas, options);
+    EXPECT_EQ(report.hypotheses.code(), StatusCode::kDeadlineExceeded);
+    EXPECT_EQ(report.hypotheses.message(),
+              "annotator 'SleepingGenerator' passed its deadline and was told to stop "
+              "(SleepingGenerator: told to stop)");
+    EXPECT_TRUE(report.steps[2].status.ok());  // the frame itself goes on
+  }
+  {  // All within their budget.
+    const Pipeline p = Build({"Generator", "MarkerX"});
+    Cas cas(TinyFrame());
+    EXPECT_TRUE(executor.Run(p, cas, options).hypotheses.ok());
+  }
+}
+
 TEST(ExecutorTest, AnAnnotatorOverrunningOnFramesInARowIsDisabledAndTheFramesGoOn) {
   const Pipeline p = Build({"Generator", "Sleeper", "MarkerX"});
   Executor executor;

@@ -14,9 +14,9 @@ TEST(RegistryTest, ListsDescriptorsWithoutConstructingAnything) {
   const int before = testing::constructions;
   std::vector<std::string> names;
   for (const auto* d : registry.Descriptors()) names.push_back(d->name);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"BarrierX", "BarrierY", "FrameLevel", "Generator", "MarkerX",
-                                      "MarkerY", "NeedsX", "Sleeper", "Thrower"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"BarrierX", "BarrierY", "FrameLevel", "Generator",
+                                             "MarkerX", "MarkerY", "NeedsX", "Sleeper",
+                                             "SleepingGenerator", "Thrower"}));
   EXPECT_EQ(testing::constructions, before);
 }
 

@@ -92,6 +92,23 @@ class Thrower final : public Annotator {
   Status Process(Cas&, const RunContext&) override { throw std::runtime_error("boom"); }
 };
 
+// Sleeps 10 s unless told to stop (or sleeper_returns_at_once): what Sleeper and
+// SleepingGenerator do.
+Status SleepUntilStopped(const RunContext& context, const std::string& name) {
+  sleeper_was_stopped = false;
+  ++sleeper_starts;
+  if (sleeper_returns_at_once) return Status::Ok();
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (context.stop.stop_requested()) {
+      sleeper_was_stopped = true;
+      return Cancelled(name + ": told to stop");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return Status::Ok();
+}
+
 class Sleeper final : public Annotator {
  public:
   static const AnnotatorDescriptor& Descriptor() {
@@ -100,18 +117,23 @@ class Sleeper final : public Annotator {
   }
   explicit Sleeper(const ParameterMap&) { ++constructions; }
   Status Process(Cas&, const RunContext& context) override {
-    sleeper_was_stopped = false;
-    ++sleeper_starts;
-    if (sleeper_returns_at_once) return Status::Ok();
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (std::chrono::steady_clock::now() < give_up) {
-      if (context.stop.stop_requested()) {
-        sleeper_was_stopped = true;
-        return Cancelled("Sleeper: told to stop");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    return Status::Ok();
+    return SleepUntilStopped(context, "Sleeper");
+  }
+};
+
+// A hypothesis generator that adds one hypothesis, then sleeps as Sleeper does: one cut short
+// leaves a frame with fewer hypotheses than there are objects.
+class SleepingGenerator final : public Annotator {
+ public:
+  static const AnnotatorDescriptor& Descriptor() {
+    static const AnnotatorDescriptor d{.name = "SleepingGenerator",
+                                       .kind = AnnotatorKind::kHypothesisGenerator};
+    return d;
+  }
+  explicit SleepingGenerator(const ParameterMap&) { ++constructions; }
+  Status Process(Cas& cas, const RunContext& context) override {
+    cas.AddHypothesis({0});
+    return SleepUntilStopped(context, "SleepingGenerator");
   }
 };
 
@@ -175,6 +197,7 @@ const Registry& TestRegistry() {
     r->Register<NeedsX>();
     r->Register<Thrower>();
     r->Register<Sleeper>();
+    r->Register<SleepingGenerator>();
     r->Register<BarrierAnnotator<0>>();
     r->Register<BarrierAnnotator<1>>();
     r->Register<FrameLevel>();

@@ -27,7 +27,8 @@ extern std::atomic<int> constructions;
 
 /// Registers the test types and returns a registry of: Generator (adds `count` hypotheses),
 /// MarkerX / MarkerY (annotate every hypothesis), NeedsX (reads TestMarkX), Thrower (throws),
-/// Sleeper (loops until told to stop), BarrierX / BarrierY (each waits for the other, 5 s at
+/// Sleeper (loops until told to stop), SleepingGenerator (adds a hypothesis, then sleeps as
+/// Sleeper does), BarrierX / BarrierY (each waits for the other, 5 s at
 /// most), and FrameLevel (writes the view "test_view").
 const Registry& TestRegistry();
 
