@@ -34,14 +34,19 @@ namespace {
 // 68 and 62).
 constexpr double kRecallFloor = 0.87, kPrecisionFloor = 0.81, kShapeFloor = 0.83, kSizeFloor = 0.76;
 
+// The shipped continuous pipeline, as sherlockd runs it.
+Result<Pipeline> ContinuousPipeline() {
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  if (!spec.ok()) return spec.status();
+  return Pipeline::Build(BuiltinRegistry(), *spec);
+}
+
 // Held-out seeds only (kSyntheticHeldOutSeeds); the rule for which objects count is
 // VisibilityRule's (3 cm and more, 200 visible px, half of it in view). `sherlock evaluate
 // --synthetic --details` prints the same figures with every miss and its cause.
 TEST(SyntheticScenes, ObjectsAndAttributes) {
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  ASSERT_TRUE(spec.ok()) << spec.status();
-  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  auto pipeline = ContinuousPipeline();
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   Executor executor;
   const std::vector<uint64_t> seeds(std::begin(kSyntheticHeldOutSeeds),
@@ -67,10 +72,7 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
 // objects, not one object split by an occluder (they were joined, and the row with them, into a
 // hypothesis matching none of them). Tuning seeds only.
 TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  ASSERT_TRUE(spec.ok()) << spec.status();
-  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  auto pipeline = ContinuousPipeline();
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   Executor executor;
   auto report = EvaluateSynthetic(
