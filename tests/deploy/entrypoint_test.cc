@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -48,10 +49,28 @@ int RunEntrypoint(const std::vector<std::string>& args, const std::vector<std::s
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// The image's daemon config; in a sanitized build (several times slower) with the sanitizer's
+// rate and annotator budget instead of its own rate_hz (LoopConfig), or OrganizedClusters
+// overruns the default 200 ms on every frame and no frame reaches the belief state.
+std::string DaemonConfigForThisBuild() {
+  const std::string image = std::string(SHERLOCK_SOURCE_DIR) + "/docker/sherlockd.yaml";
+  if (testing::TimeScale() <= 1) return image;
+  std::ifstream in(image);
+  std::string text;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("rate_hz:", 0) != 0) text += line + "\n";
+  }
+  return testing::WriteConfig(text + testing::LoopConfig(2));
+}
+
 TEST(EntrypointTest, StartsTheSupervisedDaemonFromTheConfigFolderAndAnswersAQuery) {
   const int domain = TestDomain();
   const std::string state = TempDir();
-  const auto env = ImageEnvironment(state, domain);
+  auto env = ImageEnvironment(state, domain);
+  for (std::string& e : env) {
+    if (e.rfind("SHERLOCK_DAEMON_CONFIG=", 0) == 0)
+      e = "SHERLOCK_DAEMON_CONFIG=" + DaemonConfigForThisBuild();
+  }
   ChildProcess daemon({"/bin/bash", kEntrypoint, "sherlockd"}, env);
 
   // The CLI through the same entrypoint: wait until the daemon serves (its start loads the
