@@ -49,7 +49,7 @@ Setup MakeSetup(const std::string& mode) {
   s.config = s.dir + "/sherlockd.yaml";
   std::ofstream(s.config) << "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
                           << "pipeline: " << s.dir << "/pipeline.yaml\n"
-                          << "rate_hz: 4\n"
+                          << testing::LoopConfig(4)  // the sanitizer's rate and budget
                           << "persistence_dir: " << s.dir << "/belief\n";
   return s;
 }

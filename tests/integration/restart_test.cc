@@ -33,12 +33,19 @@ std::string TempDir() {
   return mkdtemp(path);
 }
 
+// A sanitized daemon gets the sanitizer's annotator budget (LoopConfig's), or its
+// OrganizedClusters overruns the default 200 ms and no frame reaches the belief state; at or
+// above 1 Hz also the sanitizer's rate.
 std::string WriteConfig(const std::string& dir, const std::string& name, double rate_hz,
                         const std::string& persistence_dir) {
   const std::string path = dir + "/" + name;
+  const std::string loop =
+      rate_hz >= 1
+          ? testing::LoopConfig(rate_hz)
+          : "rate_hz: " + std::to_string(rate_hz) + "\nannotator_timeout_ms: " +
+                std::to_string(testing::Scaled(std::chrono::milliseconds(3000)).count()) + "\n";
   std::ofstream(path) << "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-                      << "rate_hz: " << rate_hz << "\n"
-                      << "persistence_dir: " << persistence_dir << "\n";
+                      << loop << "persistence_dir: " << persistence_dir << "\n";
   return path;
 }
 
