@@ -45,8 +45,8 @@ struct Daemon {
       : domain(TestDomain() + (scene == "breakfast" ? 0 : 1)),
         process({BinaryPath("sherlockd"), "--config",
                  WriteConfig("source: {type: scene, scene: " + scene +
-                             ", cached_frames: 2}\npipeline: " + ClassifyingPipeline() +
-                             "\nrate_hz: 2\n"),
+                             ", cached_frames: 2}\npipeline: " + ClassifyingPipeline() + "\n" +
+                             testing::LoopConfig(2)),
                  "--domain", std::to_string(domain)}),
         client(testing::Connect(domain)) {}
   int domain;

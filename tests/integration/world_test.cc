@@ -27,10 +27,11 @@ using testing::RunCommand;
 using testing::TestDomain;
 using testing::WriteConfig;
 
-// The continuous pipeline on the still breakfast scene, at a rate sanitized builds hold.
-const char kBreakfastConfig[] =
-    "source: {type: scene, scene: breakfast, cached_frames: 2}\n"
-    "rate_hz: 2\n";
+// The continuous pipeline on the still breakfast scene, at a rate and annotator budget sanitized
+// builds hold (LoopConfig).
+std::string BreakfastConfig() {
+  return "source: {type: scene, scene: breakfast, cached_frames: 2}\n" + testing::LoopConfig(2);
+}
 
 // Waits until the published world holds at least `n` objects (objects are confirmed after a few
 // frames); returns the last world read.
@@ -68,7 +69,7 @@ const SceneObject* TruthAt(const std::vector<SceneObject>& truth, const client::
 
 TEST(WorldTest, TheWorldStateMatchesTheScenesGroundTruth) {
   const int domain = TestDomain();
-  ChildProcess daemon({BinaryPath("sherlockd"), "--config", WriteConfig(kBreakfastConfig),
+  ChildProcess daemon({BinaryPath("sherlockd"), "--config", WriteConfig(BreakfastConfig()),
                        "--domain", std::to_string(domain)});
   auto c = Connect(domain);
   ASSERT_NE(c, nullptr) << daemon.Output();
