@@ -143,4 +143,13 @@ std::string LoopConfig(double rate_hz) {
   return lines.str();
 }
 
+std::string ClassifyingPipeline() {
+  const std::string path = TempPath("sherlock-classifying-pipeline");
+  std::ofstream(path) << "name: classifying\nannotators:\n"
+                      << "  - DepthToCloud\n  - OrganizedNormals\n  - SupportPlanes\n"
+                      << "  - OrganizedClusters\n  - Color\n  - Geometry\n  - Shape\n"
+                      << "  - VfhDescriptor\n  - Classifier\n";
+  return path;
+}
+
 }  // namespace sherlock::testing

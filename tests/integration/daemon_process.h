@@ -63,4 +63,10 @@ std::chrono::milliseconds Scaled(std::chrono::milliseconds wait);
 /// and no object was ever confirmed.
 std::string LoopConfig(double rate_hz);
 
+/// Writes the continuous pipeline with the classifier (config/models/scenes-rf.yml) to a fresh
+/// file; returns its path. With it the belief state knows each object's class (the inspect rules
+/// and class queries read it); task-specific experts (FlatObjects, TransparentObjects,
+/// HandleDetector) are not in it: the planner adds them for the queries that need them.
+std::string ClassifyingPipeline();
+
 }  // namespace sherlock::testing

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -24,21 +23,11 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::ClassifyingPipeline;
 using ::testing::HasSubstr;
 using testing::Scaled;
 using testing::TestDomain;
 using testing::WriteConfig;
-
-// The continuous pipeline with the classifier (config/models/scenes-rf.yml), written for the
-// test: the belief state then knows each object's class, which the inspect rules read.
-std::string ClassifyingPipeline() {
-  const std::string path = testing::TempPath("sherlock-inspect-pipeline");
-  std::ofstream(path) << "name: classifying\nannotators:\n"
-                      << "  - DepthToCloud\n  - OrganizedNormals\n  - SupportPlanes\n"
-                      << "  - OrganizedClusters\n  - Color\n  - Geometry\n  - Shape\n"
-                      << "  - VfhDescriptor\n  - Classifier\n";
-  return path;
-}
 
 struct Daemon {
   explicit Daemon(const std::string& scene)

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <thread>
 
@@ -22,22 +21,11 @@ namespace {
 using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
+using testing::ClassifyingPipeline;
 using testing::LoopConfig;
 using testing::Scaled;
 using testing::TestDomain;
 using testing::WriteConfig;
-
-// The continuous pipeline with the classifier (config/models/scenes-rf.yml), so that the belief
-// state knows each object's class. Task-specific experts (FlatObjects, TransparentObjects,
-// HandleDetector) are not in it: the planner adds them for the queries that need them.
-std::string ClassifyingPipeline() {
-  const std::string path = testing::TempPath("sherlock-scenario-pipeline");
-  std::ofstream(path) << "name: classifying\nannotators:\n"
-                      << "  - DepthToCloud\n  - OrganizedNormals\n  - SupportPlanes\n"
-                      << "  - OrganizedClusters\n  - Color\n  - Geometry\n  - Shape\n"
-                      << "  - VfhDescriptor\n  - Classifier\n";
-  return path;
-}
 
 // sherlockd on a built-in scene's default view, and the scene as its ground truth.
 struct Scenario {
