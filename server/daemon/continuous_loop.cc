@@ -1,5 +1,7 @@
 #include "server/daemon/continuous_loop.h"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <cstdio>
@@ -168,6 +170,7 @@ void ContinuousLoop::Iterate(const std::stop_token& stop) {
 void ContinuousLoop::Run(const std::stop_token& stop) {
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz_));
+  pthread_setname_np(pthread_self(), "sh-loop");
   auto tick = Clock::now();
   std::mutex sleep_mu;
   std::condition_variable_any sleep_cv;
@@ -184,12 +187,14 @@ void ContinuousLoop::Run(const std::stop_token& stop) {
     }
     tick += period;
     const auto now = Clock::now();
-    if (now > tick) {  // overran: skip the missed periods instead of running them late
+    const bool overran = now > tick;
+    if (overran) {  // skip the missed periods instead of running them late
       const auto missed = (now - tick) / period + 1;
       tick += missed * period;
       std::lock_guard lock(mu_);
       stats_.skipped += static_cast<uint64_t>(missed);
     }
+    if (period_observer_) period_observer_(!overran);
     std::unique_lock lock(sleep_mu);
     sleep_cv.wait_until(lock, stop, tick, [] { return false; });
   }

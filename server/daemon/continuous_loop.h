@@ -39,6 +39,8 @@ struct LoopFreshness {
 
 /// Called on the loop thread after each frame with the analysed Cas.
 using CasConsumer = std::function<void(const std::shared_ptr<const Cas>&, const FrameReport&)>;
+/// Called on the loop thread after each iteration: whether it ended within its period.
+using PeriodObserver = std::function<void(bool kept_period)>;
 
 /// Runs the continuous pipeline on frames from a source at a fixed rate, on a thread of its own.
 /// Policy: an iteration that overruns its period does not queue the missed periods; the next one
@@ -50,6 +52,8 @@ class ContinuousLoop {
                  double rate_hz, int annotator_timeout_ms, CasConsumer consumer);
   ~ContinuousLoop();  // stops and joins
 
+  /// REQUIRES: before Start().
+  void SetPeriodObserver(PeriodObserver observer) { period_observer_ = std::move(observer); }
   void Start();
   void Stop();
 
@@ -72,6 +76,7 @@ class ContinuousLoop {
   double rate_hz_;
   int annotator_timeout_ms_;
   CasConsumer consumer_;
+  PeriodObserver period_observer_;
 
   mutable std::mutex mu_;
   std::shared_ptr<const Cas> latest_;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 #include "annotators/register.h"
@@ -26,6 +27,7 @@
 #include "server/daemon/source_factory.h"
 #include "server/daemon/world_objects.h"
 #include "server/service/health_publisher.h"
+#include "server/service/loop_share.h"
 #include "server/service/query_service.h"
 #include "server/service/snapshot_service.h"
 #include "server/service/world_publisher.h"
@@ -81,6 +83,7 @@ struct Daemon::Impl {
   // start-up read the unique_ptr while Start() assigned it (a data race).
   std::atomic<ContinuousLoop*> made_loop{nullptr};
   std::unique_ptr<PerceptionHandler> handler;
+  std::optional<LoopShare> loop_share;  // none: the query workers never yield to the loop
   std::unique_ptr<QueryService> service;
   std::unique_ptr<HealthPublisher> health;
   std::unique_ptr<AnnotatorPublisher> annotators;
@@ -262,6 +265,10 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
   service_options.dds_config_xml = dds_xml;
   service_options.workers = config.queries.workers;
   service_options.worker_nice = config.queries.nice;
+  if (config.queries.loop_calm_periods > 0) {
+    d->loop_share.emplace(config.queries.loop_calm_periods);
+    service_options.loop_share = &*d->loop_share;
+  }
   service_options.max_queued = static_cast<size_t>(config.queries.max_queued);
   service_options.default_deadline_ms = config.queries.default_deadline_ms;
   SHERLOCK_ASSIGN_OR_RETURN(d->service, QueryService::Create(service_options, d->handler.get()));
@@ -278,6 +285,9 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
       std::move(source), *d->continuous, d->loop_executor, config.rate_hz,
       config.annotator_timeout_ms,
       [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
+  if (d->loop_share) {
+    d->loop->SetPeriodObserver([raw](bool kept) { raw->loop_share->ReportPeriod(kept); });
+  }
   d->made_loop = d->loop.get();
   SHERLOCK_ASSIGN_OR_RETURN(d->world, WorldPublisher::Create(d->service->participant()));
   d->PublishWorld();  // the restored world, before the first frame

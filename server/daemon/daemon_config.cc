@@ -136,17 +136,20 @@ Result<DaemonConfig> ParseDaemonConfig(const std::string& yaml_text, const std::
   SHERLOCK_RETURN_IF_ERROR(Range(source, "source.cached_frames", c.source.cached_frames, 1, 1000));
 
   SHERLOCK_ASSIGN_OR_RETURN(Reader q, top.Child("queries"));
-  SHERLOCK_RETURN_IF_ERROR(
-      q.CheckKeys({"workers", "nice", "max_queued", "default_deadline_ms", "plan_cache"}));
+  SHERLOCK_RETURN_IF_ERROR(q.CheckKeys(
+      {"workers", "nice", "max_queued", "default_deadline_ms", "plan_cache", "loop_calm_periods"}));
   SHERLOCK_RETURN_IF_ERROR(q.Get("workers", c.queries.workers));
   SHERLOCK_RETURN_IF_ERROR(q.Get("nice", c.queries.nice));
   SHERLOCK_RETURN_IF_ERROR(q.Get("max_queued", c.queries.max_queued));
   SHERLOCK_RETURN_IF_ERROR(q.Get("default_deadline_ms", c.queries.default_deadline_ms));
   SHERLOCK_RETURN_IF_ERROR(q.Get("plan_cache", c.queries.plan_cache));
+  SHERLOCK_RETURN_IF_ERROR(q.Get("loop_calm_periods", c.queries.loop_calm_periods));
   SHERLOCK_RETURN_IF_ERROR(Range(source, "queries.workers", c.queries.workers, 1, 64));
   SHERLOCK_RETURN_IF_ERROR(Range(source, "queries.nice", c.queries.nice, 0, 19));
   SHERLOCK_RETURN_IF_ERROR(Range(source, "queries.plan_cache", c.queries.plan_cache, 0, 100000));
   SHERLOCK_RETURN_IF_ERROR(Range(source, "queries.max_queued", c.queries.max_queued, 1, 100000));
+  SHERLOCK_RETURN_IF_ERROR(
+      Range(source, "queries.loop_calm_periods", c.queries.loop_calm_periods, 0, 100000));
   SHERLOCK_RETURN_IF_ERROR(
       Range(source, "queries.default_deadline_ms", c.queries.default_deadline_ms, 1, 600000));
 

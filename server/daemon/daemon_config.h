@@ -31,6 +31,10 @@ struct QueryConfig {
   /// Added to sherlockd's nice value for the query workers, 0 to 19 (QueryServiceOptions::
   /// worker_nice). Default: 0.
   int nice = 0;
+  /// While the continuous loop is late, queries are answered by SCHED_IDLE workers only
+  /// (LoopShare), until the loop has kept this many periods in a row; 0 to 100000, 0 turns the
+  /// policy off. Default: 30 (LoopShare::kDefaultCalmPeriods).
+  int loop_calm_periods = 30;
   /// Queries waiting for a worker before new ones are answered "busy". Default: 256.
   int max_queued = 256;
   /// Deadline of a query that gives none, in ms. Default: 5000.

@@ -1,5 +1,7 @@
 #include "server/service/query_service.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -41,6 +43,18 @@ void LowerThreadPriority(int increment) {
   }
 }
 
+// SCHED_IDLE for the calling thread: on a CPU that a normal thread wants it runs only when that
+// thread waits. Unprivileged; a thread cannot leave it without CAP_SYS_NICE, hence the workers
+// made for it (QueryServiceOptions::loop_share).
+void RunWhenIdle() {
+  sched_param param{};
+  param.sched_priority = 0;
+  const int err = pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
+  if (err != 0) {
+    std::fprintf(stderr, "sherlockd: could not give a query worker SCHED_IDLE (errno %d)\n", err);
+  }
+}
+
 struct Job {
   IncomingQuery query;
   dds_instance_handle_t publication = 0;
@@ -58,7 +72,8 @@ struct QueryService::Impl {
   std::unique_ptr<ClientWriters> writers;
 
   std::mutex mu;
-  std::condition_variable cv;
+  std::condition_variable cv;       // the normal workers'
+  std::condition_variable idle_cv;  // the SCHED_IDLE workers', while the loop is late
   std::deque<Job> queue;
   std::deque<std::pair<Job, Status>> refusals;  // answered by Listen(), never on a DDS thread
   bool stopping = false;
@@ -66,10 +81,20 @@ struct QueryService::Impl {
   std::vector<std::thread> workers;
 
   std::atomic<uint64_t> received{0}, answered{0}, busy{0}, unmatched{0}, dropped{0};
+  std::atomic<uint64_t> answered_yielding{0};
+  // TakeQueries' samples (a listener callback, and once from Create).
+  static constexpr int kTakeBatch = 32;
+  std::mutex take_mu;
+  std::vector<sherlock_wire_Query> take_buffer =
+      std::vector<sherlock_wire_Query>(static_cast<size_t>(kTakeBatch));
 
+  // Whether the SCHED_IDLE workers (true) or the normal ones answer now.
+  bool IdleWorkersServe() const {
+    return options.loop_share != nullptr && options.loop_share->yielding();
+  }
   void TakeQueries();
   void Listen();
-  void Work();
+  void Work(bool idle);
   // Answers `job` with `status` and no objects, without the handler (busy, bad version, ...).
   void Refuse(const Job& job, const Status& status);
   void Answer(const Job& job);
@@ -103,20 +128,26 @@ void QueryService::Impl::Answer(const Job& job) {
 
 // On DDS's receive thread, as each query arrives (a DDS listener): the query reaches an idle
 // worker without a further thread's wake-up on its way. Nothing here blocks: refusals (which wait
-// for the client's reader) are handed to Listen().
+// for the client's reader) are handed to Listen(). Takes into take_buffer rather than a loan:
+// returning a loan zeroes the whole loan (32 Query samples of 8 KiB each), which was 30% of this
+// thread's time under a flood (perf, dds_return_loan -> memset); a Query holds no pointers, so
+// the buffer needs neither freeing nor clearing between takes.
 void QueryService::Impl::TakeQueries() {
-  constexpr int kBatch = 32;
-  void* samples[kBatch] = {nullptr};
-  dds_sample_info_t infos[kBatch];
+  std::lock_guard take_lock(take_mu);
+  void* samples[kTakeBatch];
+  for (int i = 0; i < kTakeBatch; ++i) samples[i] = &take_buffer[static_cast<size_t>(i)];
+  dds_sample_info_t infos[kTakeBatch];
   bool refused = false;
   while (true) {
-    const dds_return_t n = dds_take(query_reader.get(), samples, infos, kBatch, kBatch);
+    const dds_return_t n = dds_take(query_reader.get(), samples, infos, kTakeBatch, kTakeBatch);
     if (n <= 0) break;
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const auto& q = *static_cast<const sherlock_wire_Query*>(samples[i]);
       ++received;
       QuerySample sample = QueryFromWire(q, options.default_deadline_ms, Clock::now());
+      // An older peer's appendable Query may lack the fields after its own: their defaults.
+      take_buffer[static_cast<size_t>(i)].deadline_ms = 0;
       Job job;
       job.query = std::move(sample.query);
       job.publication = infos[i].publication_handle;
@@ -139,11 +170,9 @@ void QueryService::Impl::TakeQueries() {
         refused = true;
       } else {
         queue.push_back(std::move(job));
-        cv.notify_one();
+        (IdleWorkersServe() ? idle_cv : cv).notify_one();
       }
     }
-    dds_return_loan(query_reader.get(), samples, n);
-    samples[0] = nullptr;
   }
   if (refused) dds_set_guardcondition(guard.get(), true);
 }
@@ -168,13 +197,27 @@ void QueryService::Impl::Listen() {
   }
 }
 
-void QueryService::Impl::Work() {
-  LowerThreadPriority(options.worker_nice);
+void QueryService::Impl::Work(bool idle) {
+  if (idle) {
+    RunWhenIdle();
+  } else {
+    LowerThreadPriority(options.worker_nice);
+  }
+  pthread_setname_np(pthread_self(), idle ? "sh-query-idle" : "sh-query");
+  std::condition_variable& mine = idle ? idle_cv : cv;
+  std::condition_variable& other = idle ? cv : idle_cv;
   while (true) {
     Job job;
     {
       std::unique_lock lock(mu);
-      cv.wait(lock, [this] { return stopping || !queue.empty(); });
+      while (!stopping) {
+        if (!queue.empty()) {
+          if (IdleWorkersServe() == idle) break;
+          // The loop's lateness changed: the other workers serve now (they may all be asleep).
+          other.notify_one();
+        }
+        mine.wait(lock);
+      }
       if (queue.empty()) return;  // stopping, and nothing left
       job = std::move(queue.front());
       queue.pop_front();
@@ -185,6 +228,7 @@ void QueryService::Impl::Work() {
       }
     }
     Answer(job);
+    if (idle) ++answered_yielding;
   }
 }
 
@@ -230,7 +274,8 @@ Result<std::unique_ptr<QueryService>> QueryService::Create(const QueryServiceOpt
   raw->TakeQueries();  // any query that arrived before the listener was set
   impl->listener = std::thread([raw] { raw->Listen(); });
   for (int i = 0; i < std::max(1, options.workers); ++i) {
-    impl->workers.emplace_back([raw] { raw->Work(); });
+    impl->workers.emplace_back([raw] { raw->Work(false); });
+    if (options.loop_share != nullptr) impl->workers.emplace_back([raw] { raw->Work(true); });
   }
   return std::unique_ptr<QueryService>(new QueryService(std::move(impl)));
 }
@@ -246,6 +291,7 @@ QueryService::~QueryService() {
   }
   dds_set_guardcondition(impl_->guard.get(), true);
   impl_->cv.notify_all();
+  impl_->idle_cv.notify_all();
   impl_->listener.join();
   for (auto& w : impl_->workers) w.join();
   impl_->writers.reset();
@@ -258,6 +304,7 @@ QueryServiceStats QueryService::stats() const {
   s.answered = impl_->answered;
   s.busy = impl_->busy;
   s.unmatched = impl_->unmatched;
+  s.answered_yielding = impl_->answered_yielding;
   {
     std::lock_guard lock(impl_->mu);
     s.queued = impl_->queue.size();

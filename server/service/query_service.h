@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/base/result.h"
+#include "server/service/loop_share.h"
 #include "server/service/query_handler.h"
 
 namespace sherlock {
@@ -17,6 +18,10 @@ struct QueryServiceOptions {
   std::string dds_config_xml;
   /// Threads answering queries. Default: 4.
   int workers = 4;
+  /// Says when the continuous loop is late; then only a second set of `workers` threads, at
+  /// SCHED_IDLE, answers queries, so that the loop takes the CPU it wants (LoopShare). Not owned;
+  /// outlives the service. Default: null, the workers never yield.
+  const LoopShare* loop_share = nullptr;
   /// Added to the daemon's nice value for the query workers (0 to 19), so that under a flood of
   /// queries they get what the continuous loop leaves of the CPU. Default: 0, because on the
   /// 2-core machine it did not help: service_bench throughput, quiet machine, three same-run
@@ -36,7 +41,8 @@ struct QueryServiceStats {
   uint64_t received = 0;
   uint64_t answered = 0;
   uint64_t busy = 0;
-  uint64_t unmatched = 0;  // answers dropped because the client's reader never appeared
+  uint64_t unmatched = 0;          // answers dropped because the client's reader never appeared
+  uint64_t answered_yielding = 0;  // of answered: by the SCHED_IDLE workers, the loop being late
   size_t queued = 0;
   size_t client_writers = 0;
 };
@@ -44,7 +50,9 @@ struct QueryServiceStats {
 /// The DDS side of sherlockd's queries: takes Query samples, queues them (bounded), runs the
 /// handler on a worker pool and writes each client's answers only into that client's partition,
 /// after checking that the client's answer reader is matched (the request/reply race of
-/// DDS-NOTES.md). Thread-safety: Start/Stop from one thread; stats() from any.
+/// DDS-NOTES.md). Policy: while options.loop_share says the loop is late, queries are answered
+/// by SCHED_IDLE workers only (README, "Service policies"). Thread-safety: Start/Stop from one
+/// thread; stats() from any.
 class QueryService {
  public:
   static Result<std::unique_ptr<QueryService>> Create(const QueryServiceOptions& options,

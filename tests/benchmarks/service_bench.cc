@@ -9,8 +9,8 @@
 //
 //   service_bench [latency] [cli] [throughput] [rss]     (no argument: all four)
 // a and c each run twice in one run, the default config and then a comparison: a with the plan
-// cache off (queries.plan_cache 0), c with the query workers niced by 5, or both with
-// SHERLOCK_BENCH_YAML's config keys instead.
+// cache off (queries.plan_cache 0), c without the workers yielding to a late loop
+// (queries.loop_calm_periods 0), or both with SHERLOCK_BENCH_YAML's config keys instead.
 // Environment: SHERLOCK_BENCH_DOMAIN (default 211), SHERLOCK_BENCH_QUERIES (default 3000),
 // SHERLOCK_BENCH_YAML (config keys for the compared daemons of a and c and for b and d).
 
@@ -67,9 +67,10 @@ int EnvInt(const char* name, int fallback) {
   return v != nullptr && *v != '\0' ? std::atoi(v) : fallback;
 }
 
-// Starts argv with stdout/stderr to `out_path` (or /dev/null) and extra "K=V" environment.
+// Starts argv with stdout/stderr to `out_path` (or /dev/null) and extra "K=V" environment; in a
+// session of its own when `own_session` (with autogroup scheduling, its own CPU share).
 pid_t Spawn(const std::vector<std::string>& argv, const std::string& out_path = "/dev/null",
-            const std::vector<std::string>& env_extra = {}) {
+            const std::vector<std::string>& env_extra = {}, bool own_session = false) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -82,8 +83,12 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::string& out_path = 
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  if (own_session) posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID);
   pid_t pid = -1;
-  if (posix_spawn(&pid, args[0], &fa, nullptr, args.data(), env.data()) != 0) pid = -1;
+  if (posix_spawn(&pid, args[0], &fa, &attr, args.data(), env.data()) != 0) pid = -1;
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -96,7 +101,9 @@ int WaitExit(pid_t pid) {
 
 std::string Bin(const std::string& name) { return std::string(SHERLOCK_BINARY_DIR "/bin/") + name; }
 
-// A sherlockd child process on the built-in breakfast scene.
+// A sherlockd child process on the built-in breakfast scene, in a session of its own: a robot runs
+// it as a service apart from its clients, so with autogroup scheduling (Debian's default) the
+// bench's clients do not share the daemon's CPU share, as they would from one session.
 class Daemon {
  public:
   // `extra_yaml`: further top-level keys of the config ("queries: {nice: 0}\n").
@@ -106,7 +113,7 @@ class Daemon {
                            << "rate_hz: " << rate_hz << "\n"
                            << extra_yaml;
     pid_ = Spawn({Bin("sherlockd"), "--config", config_, "--domain", std::to_string(domain)},
-                 "/tmp/service-bench-sherlockd.log");
+                 "/tmp/service-bench-sherlockd.log", {}, /*own_session=*/true);
   }
   ~Daemon() {
     kill(pid_, SIGINT);
@@ -139,15 +146,23 @@ std::unique_ptr<sherlock::client::Client> ConnectWarm(int domain) {
   std::exit(1);
 }
 
-void PrintHealth(sherlock::client::Client& c, const char* when) {
+// Prints the loop's rate from Status and returns it (0: unknown).
+double PrintHealth(sherlock::client::Client& c, const char* when) {
   auto h = c.ReadHealth(3s);
   if (!h.ok()) {
     std::printf("  loop rate %s: unknown (%s)\n", when, h.error().message.c_str());
-    return;
+    return 0;
   }
   std::printf("  loop rate %s (Status): %.2f Hz of %.1f Hz, %llu periods skipped so far\n", when,
               h.value().loop_rate_hz, h.value().target_rate_hz,
               static_cast<unsigned long long>(h.value().frames_skipped));
+  return h.value().loop_rate_hz;
+}
+
+double LoadAverage() {
+  double one = -1;
+  std::ifstream("/proc/loadavg") >> one;
+  return one;
 }
 
 // ddsperf ping/pong on loopback (its own domain), waitsets: the median and p99 of the printed
@@ -279,7 +294,7 @@ void Throughput(int domain, const std::string& extra_yaml, const char* label) {
   for (int i = 0; i < kClients; ++i) clients.push_back(ConnectWarm(domain));
   std::this_thread::sleep_for(4s);  // Status measures the rate over the last 3 s
   std::printf("c. %s:\n", label);
-  PrintHealth(*clients[0], "before the queries (last 3 s)");
+  const double before_hz = PrintHealth(*clients[0], "before the queries (last 3 s)");
   std::atomic<bool> stop{false};
   std::atomic<long> ok{0}, failed{0};
   std::mutex mu;
@@ -308,13 +323,16 @@ void Throughput(int domain, const std::string& extra_yaml, const char* label) {
   std::this_thread::sleep_for(5s);
   const long answered = ok.load();
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  PrintHealth(*clients[0], "under load (last 3 s)");
+  const double flood_hz = PrintHealth(*clients[0], "under load (last 3 s)");
+  const double load = LoadAverage();
   stop = true;
   std::unique_lock lock(mu);
   cv.wait_for(lock, 10s, [&] { return outstanding == 0; });
   std::printf("  %d clients, %d queries in flight each, %.1f s:\n", kClients, kInFlight, seconds);
   std::printf("  %.0f queries/s to their final answers (target >= 5000), %ld failed\n",
               static_cast<double>(answered) / seconds, failed.load());
+  std::printf("  loop rate under the flood / before it: %.0f%% (target >= 95%%); load %.2f\n",
+              before_hz > 0 ? 100 * flood_hz / before_hz : 0.0, load);
 }
 
 long RssKb(pid_t pid) {
@@ -359,11 +377,12 @@ int main(int argc, char** argv) {
   }
   if (parts.count("cli")) Cli(domain);
   if (parts.count("throughput")) {
-    // The default config, then the same with the query workers niced (queries.nice), or with
-    // SHERLOCK_BENCH_YAML's keys when given: the loop's rate under the flood compared in one run.
-    Throughput(domain, "", "default config (query workers at the daemon's nice)");
-    Throughput(domain, yaml != nullptr ? BenchYaml() : "queries: {nice: 5}\n",
-               yaml != nullptr ? yaml : "query workers niced by 5");
+    // The default config, then the same without yielding to a late loop (queries.
+    // loop_calm_periods 0), or with SHERLOCK_BENCH_YAML's keys when given: the loop's rate under
+    // the flood compared in one run.
+    Throughput(domain, "", "default config (query workers yield to a late loop)");
+    Throughput(domain, yaml != nullptr ? BenchYaml() : "queries: {loop_calm_periods: 0}\n",
+               yaml != nullptr ? yaml : "query workers never yield (loop_calm_periods 0)");
   }
   if (parts.count("rss")) Rss(domain);
   return 0;

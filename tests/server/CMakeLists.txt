@@ -7,3 +7,5 @@ sherlock_test(world_publisher_test SOURCES world_publisher_test.cc
 sherlock_test(plan_cache_test
               SOURCES ${PROJECT_SOURCE_DIR}/server/daemon/plan_cache.cc plan_cache_test.cc
               LIBS sherlock::kb sherlock::annotators)
+# When the query workers yield to a late continuous loop (issue 8).
+sherlock_test(loop_share_test SOURCES loop_share_test.cc LIBS sherlock::service)

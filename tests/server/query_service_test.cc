@@ -1,6 +1,7 @@
 #include "server/service/query_service.h"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -245,6 +246,36 @@ TEST(QueryServiceTest, WorkersRunNicedRelativeToTheDaemon) {
   ASSERT_NE(c, nullptr);
   ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
   EXPECT_EQ(seen.load(), std::min(19, own + 3));
+}
+
+// The policy of LoopShare, wired: while the loop is late the SCHED_IDLE workers answer, and the
+// normal ones again once it kept its calm periods.
+TEST(QueryServiceTest, WhileTheLoopIsLateTheIdleClassWorkersAnswer) {
+  LoopShare share(2);
+  QueryServiceOptions options;
+  options.loop_share = &share;
+  Service s(options);
+  std::atomic<int> policy{-1};
+  s.handler.body = [&](const IncomingQuery& q, AnswerSink& sink) {
+    policy = sched_getscheduler(0);
+    Echo(q, sink, 0);
+  };
+  auto c = Connect();
+  ASSERT_NE(c, nullptr);
+  ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
+  EXPECT_EQ(policy.load(), SCHED_OTHER);
+  EXPECT_EQ(s.service->stats().answered_yielding, 0u);
+
+  share.ReportPeriod(false);
+  ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
+  EXPECT_EQ(policy.load(), SCHED_IDLE);
+  EXPECT_EQ(s.service->stats().answered_yielding, 1u);
+
+  share.ReportPeriod(true);
+  share.ReportPeriod(true);
+  ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
+  EXPECT_EQ(policy.load(), SCHED_OTHER);
+  EXPECT_EQ(s.service->stats().answered_yielding, 1u);
 }
 
 TEST(QueryServiceTest, ConnectWithoutADaemonFailsClearly) {

@@ -1,0 +1,100 @@
+// LoopShare: when the query workers yield the CPU to a late continuous loop, and when they stop.
+// That the policy keeps the loop's rate under a flood is shown by service_bench throughput (the
+// loop's rate in Status, with and without the policy, in one run), not by a timed test.
+
+#include "server/service/loop_share.h"
+
+#include <gtest/gtest.h>
+
+namespace sherlock {
+namespace {
+
+void Kept(LoopShare& share, int periods) {
+  for (int i = 0; i < periods; ++i) share.ReportPeriod(true);
+}
+
+TEST(LoopShare, ALoopThatKeepsItsPeriodsIsNeverYieldedTo) {
+  LoopShare share(3);
+  Kept(share, 1000);
+  EXPECT_FALSE(share.yielding());
+  EXPECT_EQ(share.engagements(), 0u);
+}
+
+TEST(LoopShare, TheFirstOverrunMakesTheWorkersYield) {
+  LoopShare share(3);
+  Kept(share, 10);
+  share.ReportPeriod(false);
+  EXPECT_TRUE(share.yielding());
+  EXPECT_EQ(share.engagements(), 1u);
+}
+
+TEST(LoopShare, YieldingEndsAfterTheCalmPeriodsInARow) {
+  LoopShare share(3);
+  share.ReportPeriod(false);
+  Kept(share, 2);
+  EXPECT_TRUE(share.yielding());
+  Kept(share, 1);
+  EXPECT_FALSE(share.yielding());
+}
+
+TEST(LoopShare, AnOverrunWhileYieldingStartsTheCalmAgain) {
+  LoopShare share(3);
+  share.ReportPeriod(false);
+  Kept(share, 2);
+  share.ReportPeriod(false);
+  Kept(share, 2);
+  EXPECT_TRUE(share.yielding());
+  Kept(share, 1);
+  EXPECT_FALSE(share.yielding());
+  EXPECT_EQ(share.engagements(), 1u);  // one yielding, however often the loop overran in it
+}
+
+TEST(LoopShare, AnOverrunSoonAfterAReleaseDoublesTheCalmNeeded) {
+  LoopShare share(3);
+  share.ReportPeriod(false);
+  Kept(share, 3);
+  ASSERT_FALSE(share.yielding());
+  Kept(share, 2);
+  share.ReportPeriod(false);  // 3 periods after the release: the flood lasts
+  EXPECT_TRUE(share.yielding());
+  EXPECT_EQ(share.calm_periods_needed(), 6);
+  Kept(share, 5);
+  EXPECT_TRUE(share.yielding());
+  Kept(share, 1);
+  EXPECT_FALSE(share.yielding());
+  share.ReportPeriod(false);
+  EXPECT_EQ(share.calm_periods_needed(), 12);
+}
+
+TEST(LoopShare, TheBackoffIsBounded) {
+  LoopShare share(2);
+  for (int i = 0; i < 20; ++i) {
+    share.ReportPeriod(false);
+    Kept(share, share.calm_periods_needed());
+    ASSERT_FALSE(share.yielding());
+  }
+  EXPECT_EQ(share.calm_periods_needed(), 2 * LoopShare::kMaxBackoff);
+}
+
+TEST(LoopShare, AnOverrunLongAfterAReleaseNeedsTheBaseCalmAgain) {
+  LoopShare share(3);
+  share.ReportPeriod(false);
+  Kept(share, 3);
+  share.ReportPeriod(false);  // at once: doubled
+  ASSERT_EQ(share.calm_periods_needed(), 6);
+  Kept(share, 6);
+  ASSERT_FALSE(share.yielding());
+  Kept(share, 4);  // more than the base calm since the release: the flood is over
+  share.ReportPeriod(false);
+  EXPECT_EQ(share.calm_periods_needed(), 3);
+}
+
+TEST(LoopShare, AtLeastOneCalmPeriodIsNeeded) {
+  LoopShare share(0);
+  share.ReportPeriod(false);
+  Kept(share, 1);
+  EXPECT_FALSE(share.yielding());
+}
+
+}  // namespace
+}  // namespace sherlock
