@@ -286,7 +286,10 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
       config.annotator_timeout_ms,
       [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
   if (d->loop_share) {
-    d->loop->SetPeriodObserver([raw](bool kept) { raw->loop_share->ReportPeriod(kept); });
+    d->loop->SetPeriodObserver([raw](bool kept) {
+      raw->loop_share->ReportPeriod(kept,
+                                    raw->loop_share->TakeBusyWorkers(LoopShare::Clock::now()));
+    });
   }
   d->made_loop = d->loop.get();
   SHERLOCK_ASSIGN_OR_RETURN(d->world, WorldPublisher::Create(d->service->participant()));

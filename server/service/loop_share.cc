@@ -5,9 +5,22 @@
 namespace sherlock {
 
 LoopShare::LoopShare(int calm_periods)
-    : base_calm_(std::max(1, calm_periods)), calm_needed_(base_calm_) {}
+    : base_calm_(std::max(1, calm_periods)), busy_since_(Clock::now()), calm_needed_(base_calm_) {}
 
-void LoopShare::ReportPeriod(bool kept) {
+void LoopShare::AddBusy(Clock::duration busy) {
+  busy_ns_.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(busy).count(),
+                     std::memory_order_relaxed);
+}
+
+double LoopShare::TakeBusyWorkers(Clock::time_point now) {
+  const auto busy = std::chrono::nanoseconds(busy_ns_.exchange(0, std::memory_order_relaxed));
+  const auto span = now - busy_since_;
+  busy_since_ = now;
+  if (span <= Clock::duration::zero()) return 0;
+  return std::chrono::duration<double>(busy) / std::chrono::duration<double>(span);
+}
+
+void LoopShare::ReportPeriod(bool kept, double busy_workers) {
   if (yielding()) {
     calm_in_row_ = kept ? calm_in_row_ + 1 : 0;
     if (calm_in_row_ >= calm_needed_.load(std::memory_order_relaxed)) {
@@ -17,7 +30,7 @@ void LoopShare::ReportPeriod(bool kept) {
     return;
   }
   if (since_release_ >= 0) ++since_release_;
-  if (kept) return;
+  if (kept || busy_workers <= kFloodBusyWorkers) return;
   // Overran soon after a release: the flood that made it yield is still there.
   const bool flood_lasts = since_release_ >= 0 && since_release_ <= base_calm_;
   const int needed = flood_lasts ? std::min(calm_needed_.load(std::memory_order_relaxed) * 2,

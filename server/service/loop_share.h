@@ -1,29 +1,43 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 
 namespace sherlock {
 
 /// Decides when the query workers yield the CPU to the continuous loop (README, "Service
 /// policies": the loop keeps its rate under a flood of queries).
-/// The loop reports every period whether it kept it. From the first period it overran the
-/// workers yield (QueryService then answers on its SCHED_IDLE workers only, so the loop's threads
-/// take the CPU they want and the queries get the rest); they stop yielding after
-/// `calm_periods` periods in a row on time. A loop that overruns again within `calm_periods` of
-/// such a release doubles the calm it needs next time (up to kMaxBackoff times): under a lasting
-/// flood the loop loses one period per release, and releases grow rare.
-/// Thread-safety: ReportPeriod() from one thread at a time (the loop's); the rest from any.
+/// The loop reports every period whether it kept it, and the query workers how long they were
+/// busy. When the loop overran a period in which the queries kept more than kFloodBusyWorkers
+/// workers busy on average (a flood: one client asking query after query never keeps more than
+/// one busy), the workers yield: QueryService then answers on its SCHED_IDLE workers only, so
+/// that the loop's threads take the CPU they want and the queries get the rest. A loop late for
+/// another reason (other processes' load) is not yielded to: that would only slow the answers.
+/// The workers stop yielding after `calm_periods` periods in a row on time. A flood that makes
+/// the loop overrun again within `calm_periods` of such a release doubles the calm it needs next
+/// time (up to kMaxBackoff times): under a lasting flood the loop loses one period per release,
+/// and releases grow rare.
+/// Thread-safety: ReportPeriod() and TakeBusyWorkers() from one thread at a time (the loop's);
+/// AddBusy() and the accessors from any.
 class LoopShare {
  public:
+  using Clock = std::chrono::steady_clock;
   static constexpr int kDefaultCalmPeriods = 30;  // 3 s at the default 10 Hz
   static constexpr int kMaxBackoff = 64;
+  static constexpr double kFloodBusyWorkers = 1.0;
 
   /// REQUIRES: calm_periods >= 1.
   explicit LoopShare(int calm_periods = kDefaultCalmPeriods);
 
-  /// `kept`: the period's iteration ended within its period.
-  void ReportPeriod(bool kept);
+  /// A query worker spent `busy` answering one query.
+  void AddBusy(Clock::duration busy);
+  /// The workers kept busy on average since the previous call (or construction), up to `now`.
+  double TakeBusyWorkers(Clock::time_point now);
+  /// `kept`: the period's iteration ended within its period; `busy_workers`: the query workers
+  /// kept busy on average meanwhile (TakeBusyWorkers).
+  void ReportPeriod(bool kept, double busy_workers);
+
   /// Whether the query workers yield now.
   bool yielding() const { return yielding_.load(std::memory_order_relaxed); }
   /// How many times yielding began.
@@ -35,6 +49,8 @@ class LoopShare {
   const int base_calm_;
   int calm_in_row_ = 0;
   int since_release_ = -1;  // periods since yielding last ended; -1: it never did
+  Clock::time_point busy_since_;
+  std::atomic<int64_t> busy_ns_{0};
   std::atomic<int> calm_needed_;
   std::atomic<bool> yielding_{false};
   std::atomic<uint64_t> engagements_{0};

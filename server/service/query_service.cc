@@ -227,8 +227,10 @@ void QueryService::Impl::Work(bool idle) {
         continue;
       }
     }
+    if (idle) ++answered_yielding;  // before the answer: a client may read stats() once it has it
+    const auto started = Clock::now();
     Answer(job);
-    if (idle) ++answered_yielding;
+    if (options.loop_share != nullptr) options.loop_share->AddBusy(Clock::now() - started);
   }
 }
 

@@ -18,10 +18,11 @@ struct QueryServiceOptions {
   std::string dds_config_xml;
   /// Threads answering queries. Default: 4.
   int workers = 4;
-  /// Says when the continuous loop is late; then only a second set of `workers` threads, at
-  /// SCHED_IDLE, answers queries, so that the loop takes the CPU it wants (LoopShare). Not owned;
-  /// outlives the service. Default: null, the workers never yield.
-  const LoopShare* loop_share = nullptr;
+  /// Says when the continuous loop is late under a flood of queries (told how long the workers
+  /// are busy); then only a second set of `workers` threads, at SCHED_IDLE, answers queries, so
+  /// that the loop takes the CPU it wants (LoopShare). Not owned; outlives the service.
+  /// Default: null, the workers never yield.
+  LoopShare* loop_share = nullptr;
   /// Added to the daemon's nice value for the query workers (0 to 19), so that under a flood of
   /// queries they get what the continuous loop leaves of the CPU. Default: 0, because on the
   /// 2-core machine it did not help: service_bench throughput, quiet machine, three same-run
