@@ -7,10 +7,12 @@ namespace sherlock {
 const AnnotatorDescriptor& ClassifierAnnotator::Descriptor() {
   static const AnnotatorDescriptor d{
       .name = "Classifier",
-      .doc = "object class from VFH and colour histogram (OpenCV ml k-NN, SVM or random forest)",
+      .doc =
+          "object class from VFH, colour histogram and box size (OpenCV ml k-NN, SVM or "
+          "random forest)",
       .kind = AnnotatorKind::kAnnotator,
       .per_hypothesis = true,
-      .input_annotations = {"VfhDescriptor", "ColorHistogram"},
+      .input_annotations = {"VfhDescriptor", "ColorHistogram", "Geometry"},
       .outputs = {{"Classification", false, {}}},
       .parameters = {{"model_file", ParameterType::kString, std::string("scenes-rf.yml"),
                       "model written by `sherlock train` (relative: in config/models)"},

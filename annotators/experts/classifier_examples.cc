@@ -1,11 +1,14 @@
 #include "annotators/experts/classifier_examples.h"
 
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "annotators/register.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/cas.h"
+#include "engine/cas/views.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/renderer.h"
 #include "engine/sources/pcd_file.h"
@@ -19,16 +22,39 @@ Status Run(Cas& cas, const std::string& annotator) {
   return (*built)->Process(cas, RunContext{});
 }
 
+// The support the region stands on: the plane its lowest point is closest above (up to 2 cm
+// below, for noise), as a segmenter's Cluster would name it; -1 when none is below it. On a shelf
+// the largest support is often not the one an object stands on, and Geometry measures the box
+// from the support.
+int SupportBelow(const std::vector<int32_t>& region, const OrganizedCloud& cloud,
+                 const SupportPlanes* planes) {
+  if (planes == nullptr) return -1;
+  int support = -1;
+  float best = std::numeric_limits<float>::max();
+  for (size_t s = 0; s < planes->planes.size(); ++s) {
+    float lowest = std::numeric_limits<float>::max();
+    for (int32_t i : region) {
+      const Eigen::Vector3f& p = cloud.points_C[i];
+      if (OrganizedCloud::Valid(p)) lowest = std::min(lowest, planes->planes[s].HeightOf(p));
+    }
+    if (lowest > -0.02f && lowest < best) best = lowest, support = static_cast<int>(s);
+  }
+  return support;
+}
+
 // One hypothesis per ground-truth object (`label_of` gives its class from its label, "" to skip
-// it) with enough labelled pixels with depth; then Color and VfhDescriptor describe them.
+// it) with enough labelled pixels with depth, on the support below it; then Color, Geometry and
+// VfhDescriptor describe them.
 Result<std::vector<LabelledExample>> TrueRegionExamples(
     std::shared_ptr<const Frame> frame, const std::function<std::string(uint16_t)>& label_of,
     const std::string& origin) {
   if (frame->ground_truth == nullptr) return FailedPrecondition(origin + ": no labels");
   Cas cas(frame);
-  for (const char* step : {"DepthToCloud", "OrganizedNormals"}) {
+  for (const char* step : {"DepthToCloud", "OrganizedNormals", "SupportPlanes"}) {
     if (Status s = Run(cas, step); !s.ok()) return s.WithContext(origin);
   }
+  const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  const auto planes = cas.View<SupportPlanes>(kPlanesView);
   const LabelImage& labels = frame->ground_truth->labels;
   std::map<uint16_t, std::vector<int32_t>> pixels;
   for (size_t i = 0; i < labels.size(); ++i) {
@@ -41,13 +67,14 @@ Result<std::vector<LabelledExample>> TrueRegionExamples(
   for (auto& [label, region] : pixels) {
     const std::string cls = label_of(label);
     if (cls.empty() || static_cast<int>(region.size()) < kMinExamplePixels) continue;
-    Hypothesis& hyp = cas.AddHypothesis(std::move(region));
     Cluster cluster;
     cluster.source = "ground truth";
+    cluster.support_index = SupportBelow(region, *cloud, planes.get());
+    Hypothesis& hyp = cas.AddHypothesis(std::move(region));
     hyp.Add(std::move(cluster));
     classes.push_back(cls);
   }
-  for (const char* step : {"Color", "VfhDescriptor"}) {
+  for (const char* step : {"Color", "Geometry", "VfhDescriptor"}) {
     if (Status s = Run(cas, step); !s.ok()) return s.WithContext(origin);
   }
   std::vector<LabelledExample> out;

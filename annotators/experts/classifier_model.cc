@@ -16,6 +16,7 @@ constexpr int kNeighbours = 5;
 constexpr int kTrees = 60;
 constexpr int kSvmFolds = 4;
 constexpr char kFormat[] = "sherlock-classifier-1";
+constexpr int kTrainingSeed = 1;
 
 struct TrainedClassifier::Impl {
   ClassifierKind kind = ClassifierKind::kKnn;
@@ -33,15 +34,18 @@ using Impl = TrainedClassifier::Impl;
 // The raw feature row of `example`, or an error naming what it lacks.
 Result<std::vector<float>> Row(FeatureSet features, const LabelledExample& example) {
   std::vector<float> row;
-  const bool vfh = features != FeatureSet::kColor, color = features != FeatureSet::kVfh;
+  const bool vfh = features != FeatureSet::kColor, color = features != FeatureSet::kVfh,
+             box = features == FeatureSet::kVfhColorBox;
   if (vfh && example.vfh.empty()) {
     return FailedPrecondition("no VfhDescriptor for " + example.origin);
   }
   if (color && example.color.empty()) {
     return FailedPrecondition("no ColorHistogram for " + example.origin);
   }
+  if (box && example.box.empty()) return FailedPrecondition("no Geometry for " + example.origin);
   if (vfh) row.insert(row.end(), example.vfh.begin(), example.vfh.end());
   if (color) row.insert(row.end(), example.color.begin(), example.color.end());
+  if (box) row.insert(row.end(), example.box.begin(), example.box.end());
   return row;
 }
 
@@ -83,6 +87,10 @@ cv::Ptr<cv::ml::StatModel> MakeModel(ClassifierKind kind) {
 
 cv::Ptr<cv::ml::StatModel> Fit(ClassifierKind kind, const cv::Mat& samples,
                                const cv::Mat& responses) {
+  // The forest draws its bootstrap samples and split features from this thread's OpenCV RNG:
+  // seeded here, one training set gives one model whatever ran before (`sherlock train --table
+  // --out` and `--out` alone wrote different files).
+  cv::setRNGSeed(kTrainingSeed);
   cv::Ptr<cv::ml::StatModel> model = MakeModel(kind);
   if (auto svm = model.dynamicCast<cv::ml::SVM>()) svm->setGamma(1.0 / samples.cols);
   model->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
@@ -155,6 +163,8 @@ std::string_view FeatureSetName(FeatureSet features) {
       return "color";
     case FeatureSet::kVfhColor:
       return "vfh+color";
+    case FeatureSet::kVfhColorBox:
+      return "vfh+color+box";
   }
   return "?";
 }
@@ -163,13 +173,23 @@ Result<FeatureSet> ParseFeatureSet(std::string_view name) {
   for (FeatureSet features : kAllFeatureSets) {
     if (FeatureSetName(features) == name) return features;
   }
-  return InvalidArgument("unknown features '" + std::string(name) + "' (vfh, color or vfh+color)");
+  return InvalidArgument("unknown features '" + std::string(name) +
+                         "' (vfh, color, vfh+color or vfh+color+box)");
+}
+
+std::vector<double> BoxFeatures(const Eigen::Vector3d& extent_m) {
+  const double length = std::max(extent_m.x(), extent_m.y());
+  const double width = std::min(extent_m.x(), extent_m.y());
+  return {length, width, extent_m.z(), length > 0.0 ? width / length : 0.0};
 }
 
 LabelledExample ExampleOf(const Hypothesis& hypothesis) {
   LabelledExample example;
   if (const auto* vfh = hypothesis.Get<VfhDescriptor>()) example.vfh = vfh->histogram;
   if (const auto* color = hypothesis.Get<ColorHistogram>()) example.color = color->bins;
+  if (const auto* geometry = hypothesis.Get<Geometry>()) {
+    example.box = BoxFeatures(geometry->extent_m);
+  }
   example.origin = "hypothesis " + std::to_string(hypothesis.id());
   return example;
 }

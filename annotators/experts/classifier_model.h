@@ -1,9 +1,10 @@
 #pragma once
 
 // A trained object classifier (k-NN, SVM or random forest from OpenCV's ml module) over a
-// hypothesis's VFH descriptor and colour histogram, with its class names and feature scaling,
-// saved to and loaded from one file. OpenCV stays inside classifier_model.cc.
+// hypothesis's VFH descriptor, colour histogram and oriented box, with its class names and
+// feature scaling, saved to and loaded from one file. OpenCV stays inside classifier_model.cc.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,23 +25,31 @@ Result<ClassifierKind> ParseClassifierKind(std::string_view name);
 inline constexpr ClassifierKind kAllClassifierKinds[] = {ClassifierKind::kKnn, ClassifierKind::kSvm,
                                                          ClassifierKind::kRandomForest};
 
-/// Which features a classifier reads: the VFH descriptor, the colour histogram, or both
-/// concatenated. Names "vfh", "color", "vfh+color".
-enum class FeatureSet { kVfh, kColor, kVfhColor };
+/// Which features a classifier reads: the VFH descriptor, the colour histogram, both
+/// concatenated, or both and the size of the oriented box (BoxFeatures). Names "vfh", "color",
+/// "vfh+color", "vfh+color+box". The VFH is normalised and so blind to size: a 16 x 3.5 cm
+/// spoon and an 18 x 2 cm knife, both blue and flat, differ in their box alone.
+enum class FeatureSet { kVfh, kColor, kVfhColor, kVfhColorBox };
 std::string_view FeatureSetName(FeatureSet features);
 Result<FeatureSet> ParseFeatureSet(std::string_view name);
 inline constexpr FeatureSet kAllFeatureSets[] = {FeatureSet::kVfh, FeatureSet::kColor,
-                                                 FeatureSet::kVfhColor};
+                                                 FeatureSet::kVfhColor, FeatureSet::kVfhColorBox};
 
 /// One labelled example: a class name and the features of its region.
 struct LabelledExample {
   std::string label;
   std::vector<double> vfh;    // VfhDescriptor histogram, empty when none
   std::vector<double> color;  // ColorHistogram bins, empty when none
+  std::vector<double> box;    // BoxFeatures of the Geometry, empty when none
   std::string origin;         // e.g. "breakfast seed 3", for error messages and reports
 };
 
-/// The example a hypothesis gives (its VfhDescriptor and ColorHistogram), unlabelled.
+/// The box features of an oriented bounding box of full extents `extent_m` (x, y along the
+/// support, z its height): length and width on the support (length >= width) and height, in
+/// metres, and width / length.
+std::vector<double> BoxFeatures(const Eigen::Vector3d& extent_m);
+
+/// The example a hypothesis gives (its VfhDescriptor, ColorHistogram and Geometry), unlabelled.
 LabelledExample ExampleOf(const Hypothesis& hypothesis);
 
 /// What a classifier says about one example.

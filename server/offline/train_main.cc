@@ -1,6 +1,6 @@
 // sherlock-train (`sherlock train`): trains an object classifier (k-NN, SVM or random forest
-// from OpenCV's ml module over VFH descriptors and colour histograms) on labelled frames and
-// saves it for the Classifier annotator, whose `model_file` parameter names the file.
+// from OpenCV's ml module over VFH descriptors, colour histograms and box sizes) on labelled frames
+// and saves it for the Classifier annotator, whose `model_file` parameter names the file.
 //
 //   sherlock train --out config/models/scenes-rf.yml            # built-in scenes, seeds 1-8
 //   sherlock train --data mosd --classifier knn --out mosd-knn.yml   # mOSD even scenes
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Train an object classifier for the Classifier annotator"};
   app.name("sherlock train");
   std::string data = "scenes", folder = SHERLOCK_DEFAULT_DATA_DIR, out, kind_name = "rf",
-              features_name = "vfh+color";
+              features_name = "vfh+color+box";
   uint64_t first_seed = 1, first_test_seed = 5001;
   int seeds = 8, test_seeds = 3;
   bool table = false;
@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--data-dir", folder, "folder holding mosd-learn/")->capture_default_str();
   app.add_option("--classifier", kind_name, "knn, svm or rf")->capture_default_str();
-  app.add_option("--features", features_name, "vfh, color or vfh+color")->capture_default_str();
+  app.add_option("--features", features_name, "vfh, color, vfh+color or vfh+color+box")
+      ->capture_default_str();
   app.add_option("--first-seed", first_seed, "first training seed (scenes)")->capture_default_str();
   app.add_option("--seeds", seeds, "training seeds (scenes)")->capture_default_str();
   app.add_option("--first-test-seed", first_test_seed, "first held-out seed (scenes)")

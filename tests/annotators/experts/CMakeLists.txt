@@ -17,3 +17,7 @@ sherlock_test(descriptor_planning_test SOURCES descriptor_planning_test.cc
               LIBS sherlock::kb sherlock::annotators)
 # The breakfast scene's knife (FlatObjects) and spoon, one hypothesis each on 20 unseen seeds.
 sherlock_test(flat_objects_test SOURCES expert_scene.cc flat_objects_test.cc LIBS sherlock::annotators)
+# The shipped classifier model on the breakfast knife and spoon as FlatObjects and the 3D clusters
+# find them, per-class confusion on 20 unseen seeds.
+sherlock_test(cutlery_classification_test SOURCES expert_scene.cc cutlery_classification_test.cc
+              LIBS sherlock::annotators)

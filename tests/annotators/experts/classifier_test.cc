@@ -1,9 +1,10 @@
-// The classifiers (k-NN, SVM, random forest over VFH and colour histograms), trained on the fly
-// on the built-in scenes seen from cameras moved by training seeds 1-8 and scored on held-out
-// seeds 5001-5003 (other camera poses and noise, never a training frame); and on the real mOSD
-// learn scenes (box vs cylinder), trained on the even scenes, scored on the odd ones. Each prints
-// its accuracy next to the majority-class baseline. Then: the model file round trip, the
-// Classifier annotator's Classification with a confidence, and the belief state fusing it.
+// The classifiers (k-NN, SVM, random forest over VFH, colour histograms and box sizes), trained on
+// the fly on the built-in scenes seen from cameras moved by training seeds 1-8 and scored on
+// held-out seeds 5001-5003 (other camera poses and noise, never a training frame); and on the real
+// mOSD learn scenes (box vs cylinder), trained on the even scenes, scored on the odd ones. Each
+// prints its accuracy next to the majority-class baseline. Then: the box features, the model file
+// round trip and its reproducibility, the Classifier annotator's Classification with a confidence,
+// and the belief state fusing it.
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,7 @@ TEST(Classifiers, BeatTheMajorityClassOnHeldOutSeedsOfTheBuiltInScenes) {
     // the baseline by a wide margin, but not near perfect.
     EXPECT_GT(accuracy.at({kind, FeatureSet::kVfh}), baseline + 0.3);
     EXPECT_GE(accuracy.at({kind, FeatureSet::kVfhColor}), 0.85);
+    EXPECT_GE(accuracy.at({kind, FeatureSet::kVfhColorBox}), 0.85);
   }
 }
 
@@ -115,9 +117,26 @@ TEST(Classifiers, TellMosdBoxesFromCylindersOnScenesNotTrainedOn) {
   }
 }
 
+TEST(Classifiers, TheBoxFeaturesAreLengthWidthHeightAndTheirRatioWhateverTheBoxsAxes) {
+  const std::vector<double> spoon = {0.16, 0.035, 0.015, 0.035 / 0.16};
+  EXPECT_EQ(experts::BoxFeatures(Eigen::Vector3d(0.035, 0.16, 0.015)), spoon);
+  EXPECT_EQ(experts::BoxFeatures(Eigen::Vector3d(0.16, 0.035, 0.015)), spoon);
+  EXPECT_EQ(experts::BoxFeatures(Eigen::Vector3d::Zero()), (std::vector<double>{0, 0, 0, 0}));
+}
+
+TEST(Classifiers, AModelReadingTheBoxNamesAnExampleWithoutOne) {
+  std::vector<LabelledExample> examples = Training();
+  ASSERT_FALSE(examples.empty());
+  examples.front().box.clear();
+  EXPECT_EQ(TrainedClassifier::Train(ClassifierKind::kKnn, FeatureSet::kVfhColorBox, examples)
+                .status()
+                .message(),
+            "no Geometry for " + examples.front().origin);
+}
+
 TEST(Classifiers, ASavedModelLoadsAndAnswersTheSame) {
   for (ClassifierKind kind : experts::kAllClassifierKinds) {
-    auto model = TrainedClassifier::Train(kind, FeatureSet::kVfhColor, Training());
+    auto model = TrainedClassifier::Train(kind, FeatureSet::kVfhColorBox, Training());
     ASSERT_TRUE(model.ok()) << model.status();
     const std::string path =
         TempPath(std::string("model-") + std::string(experts::ClassifierKindName(kind)));
@@ -136,6 +155,29 @@ TEST(Classifiers, ASavedModelLoadsAndAnswersTheSame) {
     }
     std::filesystem::remove(path);
   }
+}
+
+// `sherlock train` makes the shipped model (config/models/README.md): the same examples must give
+// the same file, whatever was trained before in the process (the forest's random draws).
+TEST(Classifiers, TheSameExamplesTrainTheSameForest) {
+  std::string saved[2];
+  for (int run = 0; run < 2; ++run) {
+    if (run == 1) {
+      ASSERT_TRUE(
+          TrainedClassifier::Train(ClassifierKind::kRandomForest, FeatureSet::kVfh, Training())
+              .ok());
+    }
+    auto model = TrainedClassifier::Train(ClassifierKind::kRandomForest, FeatureSet::kVfhColorBox,
+                                          Training());
+    ASSERT_TRUE(model.ok()) << model.status();
+    const std::string path = TempPath("model-rf-run" + std::to_string(run));
+    ASSERT_TRUE(model->Save(path).ok());
+    std::ifstream in(path);
+    saved[run].assign(std::istreambuf_iterator<char>(in), {});
+    std::filesystem::remove(path);
+  }
+  EXPECT_GT(saved[0].size(), 1000u);
+  EXPECT_TRUE(saved[0] == saved[1]) << "two trainings on the same examples wrote different forests";
 }
 
 TEST(Classifiers, BadModelFilesAreNamedInTheError) {
