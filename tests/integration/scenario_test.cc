@@ -9,6 +9,7 @@
 #include <cmath>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "daemon_process.h"
 #include "engine/scene/builtin_scenes.h"
@@ -139,20 +140,14 @@ TEST(TableSettingScenario, TheGlassAndTheKnifeAreFoundOnlyWhenAskedForAndAllCutl
   EXPECT_TRUE(IsNear(glasses.objects[0].pose_world, glass, 0.04)) << Describe(glasses);
   EXPECT_EQ(glasses.objects[0].class_name, "Glass") << Describe(glasses);
 
-  // The knife, flat, where it lies. (The classifier of the continuous pipeline takes the spoon,
-  // 3.5 by 16 cm and as blue, for a knife too: the answer may hold it as well, and only it.)
+  // The knife, flat, where it lies, and nothing else (the spoon, as blue and flat, is a Spoon).
   const client::QueryResult knives =
       s.client->Query("(detect (an object (type 'Knife')))", Scaled(20s));
   ASSERT_TRUE(knives.ok()) << knives.status_message;
-  int at_knife = 0;
-  for (const auto& o : knives.objects) {
-    if (IsNear(o.pose_world, spoon, 0.04)) continue;
-    ASSERT_TRUE(IsNear(o.pose_world, knife, 0.04)) << "#" << o.id << ": " << Describe(knives);
-    ++at_knife;
-    EXPECT_EQ(o.class_name, "Knife") << Describe(knives);
-    EXPECT_EQ(o.Value("shape").value_or(""), "flat") << Describe(knives);
-  }
-  EXPECT_EQ(at_knife, 1) << Describe(knives);
+  ASSERT_EQ(knives.objects.size(), 1u) << Describe(knives);
+  EXPECT_TRUE(IsNear(knives.objects[0].pose_world, knife, 0.04)) << Describe(knives);
+  EXPECT_EQ(knives.objects[0].class_name, "Knife") << Describe(knives);
+  EXPECT_EQ(knives.objects[0].Value("shape").value_or(""), "flat") << Describe(knives);
 
   // All cutlery: the knife and the spoon, one answer each, of a class below Cutlery.
   const client::QueryResult cutlery =
@@ -167,6 +162,28 @@ TEST(TableSettingScenario, TheGlassAndTheKnifeAreFoundOnlyWhenAskedForAndAllCutl
       EXPECT_TRUE(o.class_name == "Knife" || o.class_name == "Spoon") << Describe(cutlery);
     }
     EXPECT_EQ(near, 1) << t->id << ": " << Describe(cutlery);
+  }
+}
+
+// The spoon (16 x 3.5 cm) and the knife (18 x 2 cm) are both blue and flat: each is asked for by
+// its own class, and each answer is that one object where the ground truth has it. The spoon is
+// believed (a 3D cluster of its own) and classified by the continuous pipeline; the knife only
+// FlatObjects finds. Asked first, the spoon is answered from a belief state that has not been
+// asked about cutlery yet.
+TEST(TableSettingScenario, TheSpoonIsTheOnlySpoonAndTheKnifeTheOnlyKnife) {
+  Scenario s("breakfast");
+  ASSERT_NE(s.client, nullptr) << s.process.Output();
+  ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("spoon")).has_value()) << s.process.Output();
+  for (const auto& [query, id, cls] : {std::tuple<const char*, const char*, const char*>{
+                                           "(detect (an object (type 'Spoon')))", "spoon", "Spoon"},
+                                       {"(detect (an object (type 'Knife')))", "knife", "Knife"}}) {
+    SCOPED_TRACE(query);
+    const SceneObject& truth = s.Truth(id);
+    const client::QueryResult r = s.client->Query(query, Scaled(20s));
+    ASSERT_TRUE(r.ok()) << r.status_message;
+    ASSERT_EQ(r.objects.size(), 1u) << Describe(r);
+    EXPECT_TRUE(IsNear(r.objects[0].pose_world, truth, 0.04)) << Describe(r);
+    EXPECT_EQ(r.objects[0].class_name, cls) << Describe(r);
   }
 }
 
