@@ -25,9 +25,17 @@ bool Circle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vec
   return true;
 }
 
-// Best line by RANSAC among the points not yet `used`; marks its inliers used, returns their count.
+// Best line by RANSAC among the points not yet `used`; marks its inliers used, returns their count
+// and its unit normal in `normal`. With `across` set, only lines at right angles to the line whose
+// normal it is (within kCornerToleranceDeg) count: the visible faces of a box meet at a right
+// angle, while two lines that follow an arc meet at a shallow one and would otherwise out-score the
+// circle on the short arc a cylinder shows from the front.
+constexpr float kCornerToleranceDeg = 25.f;
+
 size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used, float inlier,
-                int iterations, std::mt19937& rng) {
+                int iterations, std::mt19937& rng, const Eigen::Vector2f* across,
+                Eigen::Vector2f& normal) {
+  static const float kMaxCos = std::sin(kCornerToleranceDeg * static_cast<float>(M_PI) / 180.f);
   std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
   size_t best = 0;
   Eigen::Vector2f best_p = Eigen::Vector2f::Zero(), best_n = Eigen::Vector2f::Zero();
@@ -37,6 +45,7 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used,
     const Eigen::Vector2f dir = uv[j] - uv[i];
     if (dir.norm() < 1e-4f) continue;
     const Eigen::Vector2f n = Eigen::Vector2f(-dir.y(), dir.x()).normalized();
+    if (across != nullptr && std::abs(n.dot(*across)) > kMaxCos) continue;
     size_t count = 0;
     for (size_t k = 0; k < uv.size(); ++k) {
       count += (!used[k] && std::abs(n.dot(uv[k] - uv[i])) < inlier) ? 1 : 0;
@@ -46,6 +55,7 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used,
   for (size_t k = 0; k < uv.size() && best > 0; ++k) {
     if (!used[k] && std::abs(best_n.dot(uv[k] - best_p)) < inlier) used[k] = 1;
   }
+  normal = best_n;
   return best;
 }
 
@@ -71,8 +81,10 @@ ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vect
   const double n = static_cast<double>(uv.size());
   fits.circle = static_cast<double>(best) / n;
   std::vector<char> used(uv.size(), 0);
-  const size_t first = BestLine(uv, used, inlier, iterations, rng);
-  const size_t second = BestLine(uv, used, inlier, iterations, rng);
+  Eigen::Vector2f first_n, second_n;
+  const size_t first = BestLine(uv, used, inlier, iterations, rng, nullptr, first_n);
+  const size_t second =
+      first > 0 ? BestLine(uv, used, inlier, iterations, rng, &first_n, second_n) : 0;
   fits.lines = static_cast<double>(first + second) / n;
   return fits;
 }

@@ -13,9 +13,9 @@ namespace sherlock {
 ///
 /// flat: the object is lower than `flat_height_m` and than a fifth of its footprint. Otherwise the
 /// points whose normal is within 60 degrees of horizontal are projected onto the support; a circle
-/// and a pair of lines (an L, the visible faces of a box) are fitted by seeded RANSAC with
-/// `inlier_m`; round wins when the circle explains `round_margin` more of the points than the lines
-/// and its radius is plausible. Shape.scores holds each word's score in [0, 1].
+/// and a pair of lines at right angles (an L, the visible faces of a box) are fitted by seeded
+/// RANSAC with `inlier_m`; round wins when the circle explains `round_margin` more of the points
+/// than the lines and its radius is plausible. Shape.scores holds each word's score in [0, 1].
 ///
 /// Inputs: views cloud, normals, planes; Geometry. Outputs: Shape.
 /// Thread-safety: Process() is reentrant (the RANSAC generator is per call, seeded).

@@ -110,6 +110,23 @@ TEST(ShapeAnnotator, CircleExplainsAnArcAndLinesExplainAnL) {
   EXPECT_GT(box.lines, box.circle);
 }
 
+// A can on a shelf seen from the front shows a quarter of its side: two lines at a shallow angle
+// follow that arc within the inlier distance, but no box shows two faces at such an angle.
+TEST(ShapeAnnotator, TheShortArcOfACanSeenFromTheFrontIsRound) {
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.f, 0.0015f);
+  std::vector<Eigen::Vector2f> arc;
+  for (int i = 0; i < 200; ++i) {
+    const float a = static_cast<float>(M_PI) * (0.25f + 0.5f * i / 200.f);  // 90 degrees
+    arc.emplace_back(0.033f * std::cos(a) + noise(rng), 0.033f * std::sin(a) + noise(rng));
+  }
+  const auto fits = ShapeAnnotator::FitPrimitives(arc, 0.004, 100, 1);
+  EXPECT_NEAR(fits.circle_radius_m, 0.033, 0.005);
+  EXPECT_GT(fits.circle, 0.95);
+  // Two lines at any angle explain 0.945 of this arc; an L (a box's corner) explains far less.
+  EXPECT_LT(fits.lines, 0.85);
+}
+
 TEST(GeometryAnnotator, SizeWordsFollowTheDocumentedThresholds) {
   EXPECT_EQ(GeometryAnnotator::SizeOf(0.10), "small");
   EXPECT_EQ(GeometryAnnotator::SizeOf(0.12), "medium");

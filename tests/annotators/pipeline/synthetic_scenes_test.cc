@@ -31,8 +31,9 @@ namespace {
 // the right size against 56 before). Edges either side of an occluder 3 cm apart in depth at most
 // (was 6): recall 0.82 -> 0.875, precision 0.806 -> 0.816; shape 0.86 -> 0.83 and size 0.785 ->
 // 0.76 as the cans found hold the tops of those behind them (70 shapes and 64 sizes right against
-// 68 and 62).
-constexpr double kRecallFloor = 0.87, kPrecisionFloor = 0.81, kShapeFloor = 0.83, kSizeFloor = 0.76;
+// 68 and 62). Session 7: the Shape annotator's two lines must meet at a right angle (an L), so the
+// quarter arc a can shows from the front is round again: shape 0.83 -> 0.88.
+constexpr double kRecallFloor = 0.87, kPrecisionFloor = 0.81, kShapeFloor = 0.88, kSizeFloor = 0.76;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
