@@ -204,17 +204,21 @@ void Latency(int domain, const std::string& extra_yaml, const char* label) {
   us.reserve(n);
   for (int i = 0; i < 100; ++i) c->Query(kQuery);  // warm caches and the answer path
   int failed = 0;
+  std::string first_failure;
   for (int i = 0; i < n; ++i) {
     const auto t0 = Clock::now();
     const auto r = c->Query(kQuery);
     us.push_back(Us(Clock::now() - t0));
-    failed += !r.ok() || r.objects.empty();
+    if (r.ok() && !r.objects.empty()) continue;
+    if (failed++ == 0) first_failure = r.status_message;
   }
   const auto [rtt, rtt_p99] = DdsperfRoundTripUs(domain + 1);
   const double median = Quantile(us, 0.5), p99 = Quantile(us, 0.99);
   std::printf("a. detect from the belief state, warm client, %s, %d queries (%d failed):\n", label,
               n, failed);
-  std::printf("  median %.1f us, p99 %.1f us (target p99 < 1000 us)\n", median, p99);
+  if (failed > 0) std::printf("  first failure: %s\n", first_failure.c_str());
+  std::printf("  median %.1f us, p99 %.1f us (target p99 < 1000 us); load %.2f\n", median, p99,
+              LoadAverage());
   std::printf("  ddsperf ping/pong round trip (2 x printed): median %.1f us, p99 %.1f us\n", rtt,
               rtt_p99);
   std::printf("  ratio median / ddsperf RTT: %.2f (target <= 3)\n", median / rtt);
