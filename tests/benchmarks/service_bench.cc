@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -195,13 +196,34 @@ std::pair<double, double> DdsperfRoundTripUs(int domain) {
   return {2 * Quantile(medians, 0.5), 2 * Quantile(p99s, 0.5)};
 }
 
+// What makes the tail: the queries over 1 ms, and how strongly they keep to the phase of the loop's
+// 100 ms period (1: all at one phase, as if the loop's frames caused them; near 0: spread over the
+// period, as waits behind other processes are).
+void PrintTail(const std::vector<double>& us, const std::vector<double>& started_us) {
+  constexpr double kSlowUs = 1000, kPeriodUs = 100000;
+  size_t slow = 0;
+  double re = 0, im = 0;
+  for (size_t i = 0; i < us.size(); ++i) {
+    if (us[i] <= kSlowUs) continue;
+    ++slow;
+    const double phase = 2 * M_PI * std::fmod(started_us[i], kPeriodUs) / kPeriodUs;
+    re += std::cos(phase);
+    im += std::sin(phase);
+  }
+  const double coherence = slow > 0 ? std::hypot(re, im) / static_cast<double>(slow) : 0.0;
+  std::printf("  over 1 ms: %zu of %zu (%.1f%%); their coherence with the loop's 10 Hz: %.2f\n",
+              slow, us.size(), 100.0 * static_cast<double>(slow) / static_cast<double>(us.size()),
+              coherence);
+}
+
 // `extra_yaml` and `label`: the daemon's config beyond the defaults, and how the figures name it.
 void Latency(int domain, const std::string& extra_yaml, const char* label) {
   Daemon daemon(domain, 10, extra_yaml);
   auto c = ConnectWarm(domain);
   const int n = EnvInt("SHERLOCK_BENCH_QUERIES", 3000);
-  std::vector<double> us;
+  std::vector<double> us, started_us;  // each query's latency, and when it was sent
   us.reserve(n);
+  started_us.reserve(n);
   for (int i = 0; i < 100; ++i) c->Query(kQuery);  // warm caches and the answer path
   int failed = 0;
   std::string first_failure;
@@ -209,6 +231,7 @@ void Latency(int domain, const std::string& extra_yaml, const char* label) {
     const auto t0 = Clock::now();
     const auto r = c->Query(kQuery);
     us.push_back(Us(Clock::now() - t0));
+    started_us.push_back(Us(t0.time_since_epoch()));
     if (r.ok() && !r.objects.empty()) continue;
     if (failed++ == 0) first_failure = r.status_message;
   }
@@ -222,6 +245,7 @@ void Latency(int domain, const std::string& extra_yaml, const char* label) {
   std::printf("  ddsperf ping/pong round trip (2 x printed): median %.1f us, p99 %.1f us\n", rtt,
               rtt_p99);
   std::printf("  ratio median / ddsperf RTT: %.2f (target <= 3)\n", median / rtt);
+  PrintTail(us, started_us);
   PrintHealth(*c, "during a");
 }
 
