@@ -1,6 +1,7 @@
 #include "kb/planning/plan.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace sherlock::kb {
 
@@ -27,7 +28,15 @@ std::string Plan::Format() const {
   for (size_t i = 0; i < steps.size(); ++i) {
     out += std::to_string(i + 1) + ". " + steps[i].annotator + "  (" + steps[i].reason + ")\n";
     for (const RegionRestriction& r : steps[i].regions) {
-      out += "     only " + r.relation + " #" + r.object_id + " (" + r.because + ")\n";
+      out += "     also " + r.relation + " #" + r.object_id + " (" + r.because + ")";
+      if (r.X_WO) {
+        const Eigen::Vector3d& p = r.X_WO->translation();
+        char box[128];
+        std::snprintf(box, sizeof box, ", box at %.2f %.2f %.2f m, %.2f x %.2f x %.2f m", p.x(),
+                      p.y(), p.z(), r.extent_m.x(), r.extent_m.y(), r.extent_m.z());
+        out += box;
+      }
+      out += "\n";
     }
   }
   for (const std::string& note : notes) out += "note: " + note + "\n";

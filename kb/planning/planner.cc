@@ -1,6 +1,7 @@
 #include "kb/planning/planner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -595,7 +596,7 @@ class PlanBuilder {
           const std::string because = o.Class(place.declared_on).local_name + " isFound" +
                                       (place.relation == "in" ? "In " : "On ") +
                                       o.Class(place.place).local_name;
-          regions.push_back({object.id, place.relation, because});
+          regions.push_back({object.id, place.relation, because, object.X_WO, object.extent_m});
         }
       }
     }
@@ -646,7 +647,17 @@ std::string Planner::BeliefKey(const query::Query& query,
     return key;
   }
   for (const CandidateObject& o : believed) {
-    if (!o.class_name.empty()) key += o.id + kField + o.class_name + kRecord;
+    if (o.class_name.empty()) continue;
+    key += o.id + kField + o.class_name;
+    // The box a region searches, to the centimetre: a cached plan searches where the object is
+    // now, and the jitter of a standing object's belief keeps the key.
+    if (o.X_WO) {
+      const Eigen::Vector3d& p = o.X_WO->translation();
+      for (double v : {p.x(), p.y(), p.z(), o.extent_m.x(), o.extent_m.y(), o.extent_m.z()}) {
+        key += kField + std::to_string(std::lround(v * 100));
+      }
+    }
+    key += kRecord;
   }
   return key;
 }

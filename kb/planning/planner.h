@@ -18,7 +18,7 @@ namespace sherlock::kb {
 /// description's type such as `cup`) expand through the ontology to the visual properties of
 /// the matching classes. When the ontology says the objects asked for are usually found in or on
 /// objects of another class and such an object is believed to exist, the hypothesis generators
-/// are restricted to its region.
+/// search its region (its box) besides the whole frame.
 ///
 /// Choices are deterministic: an annotator already planned is preferred, then one the robot can
 /// run, then the cheaper one, then the name. Refusals (kFailedPrecondition) name what is missing:
@@ -41,8 +41,8 @@ class Planner {
   /// What PlanQuery(query, continuous, beliefs) can read of the believed objects `believed`, as
   /// text: for the same query, continuous pipeline, knowledge base and robot, equal keys make
   /// equal plans, so a cache of plans keys on it (server/daemon/plan_cache.h). An inspect reads
-  /// the inspected object's class and shape words; every other query the id and class of each
-  /// classified object (the context of AddContext), in their order.
+  /// the inspected object's class and shape words; every other query the id, class and box (to
+  /// the centimetre) of each classified object (the context of AddContext), in their order.
   static std::string BeliefKey(const query::Query& query,
                                const std::vector<CandidateObject>& believed);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "server/daemon/region_search.h"
+
 namespace sherlock {
 
 namespace {
@@ -31,9 +33,15 @@ bool MakesHypotheses(const AnnotatorDescriptor& d) {
   return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
 }
 
+bool SearchesARegion(const kb::PlannedStep& step) {
+  kb::Plan one;
+  one.steps = {step};
+  return HasRegionToSearch(one);
+}
+
 // The continuous pipeline's per-hypothesis annotators that the plan sorts after one of its
-// experts' hypothesis generators: they describe what the generators add (colour, geometry,
-// shape, class), which the loop never saw.
+// experts' hypothesis generators or after a generator searching a region: they describe what
+// the generators add (colour, geometry, shape, class), which the loop never saw.
 PipelineSpec DescribersOfNewHypotheses(const Registry& registry, const kb::Plan& plan,
                                        const std::string& name) {
   PipelineSpec describers;
@@ -43,7 +51,8 @@ PipelineSpec DescribersOfNewHypotheses(const Registry& registry, const kb::Plan&
   for (size_t i = 0; i < plan.steps.size() && i < sorted.steps.size(); ++i) {
     const AnnotatorDescriptor* d = registry.Find(plan.steps[i].annotator);
     if (d == nullptr) continue;
-    if (!plan.steps[i].from_continuous) {
+    const kb::PlannedStep& step = plan.steps[i];
+    if (!step.from_continuous || (SearchesARegion(step) && MakesHypotheses(*d))) {
       after_generator = after_generator || MakesHypotheses(*d);
     } else if (after_generator && d->per_hypothesis && d->kind == AnnotatorKind::kAnnotator) {
       describers.steps.push_back(sorted.steps[i]);
@@ -90,8 +99,17 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
   }
   // A frame the loop cut short (an annotator past its budget, or disabled under load) lacks
   // views the experts read: then the whole plan runs, on a fresh Cas of that frame.
-  if ((!keep || keep->empty()) && !Complete(latest, already_run))
-    return RunWhole(registry, executor, plan, latest, name);
+  if ((!keep || keep->empty()) && !Complete(latest, already_run)) {
+    SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run, RunWhole(registry, executor, plan, latest, name));
+    const size_t whole = run.cas->hypotheses().size();
+    SHERLOCK_ASSIGN_OR_RETURN(
+        const size_t first,
+        SearchRegions(registry, executor, plan, already_run, *run.cas, whole, run.report));
+    SHERLOCK_RETURN_IF_ERROR(DescribeNewHypotheses(registry, executor,
+                                                   DescribersOfNewHypotheses(registry, plan, name),
+                                                   already_run, *run.cas, first, run.report));
+    return run;
+  }
   PlannedRun run;
   PipelineSpec experts;
   experts.name = name;
@@ -106,6 +124,9 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
   }
   auto pipeline = Pipeline::Build(registry, experts, already_run);
   if (!pipeline.ok()) return pipeline.status().WithContext(name + " pipeline");
+  for (const kb::PlannedStep& step : plan.steps) {
+    if (step.from_continuous && SearchesARegion(step)) run.experts.push_back(step.annotator);
+  }
   run.cas = std::make_unique<Cas>(latest);
   if (keep) {
     std::vector<Hypothesis> kept;
@@ -123,16 +144,20 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
     run.cas->hypotheses() = std::move(kept);
   }
   const size_t loop_hypotheses = run.cas->hypotheses().size();
-  run.report = executor.Run(*pipeline, *run.cas);
-  SHERLOCK_RETURN_IF_ERROR(
-      DescribeNewHypotheses(registry, executor, DescribersOfNewHypotheses(registry, plan, name),
-                            already_run, *run.cas, loop_hypotheses, run.report));
+  if (!experts.steps.empty()) run.report = executor.Run(*pipeline, *run.cas);
+  SHERLOCK_ASSIGN_OR_RETURN(
+      const size_t first,
+      SearchRegions(registry, executor, plan, already_run, *run.cas, loop_hypotheses, run.report));
+  SHERLOCK_RETURN_IF_ERROR(DescribeNewHypotheses(registry, executor,
+                                                 DescribersOfNewHypotheses(registry, plan, name),
+                                                 already_run, *run.cas, first, run.report));
   run.annotators = plan.steps.size();
   return run;
 }
 
 bool NeedsExperts(const kb::Plan& plan) {
-  return std::any_of(plan.steps.begin(), plan.steps.end(),
+  return HasRegionToSearch(plan) ||
+         std::any_of(plan.steps.begin(), plan.steps.end(),
                      [](const kb::PlannedStep& s) { return !s.from_continuous; });
 }
 

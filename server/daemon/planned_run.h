@@ -32,7 +32,9 @@ struct PlannedRun {
 /// object of the frame). `name` names the pipeline in errors ("planned", "count", "inspect").
 /// Hypotheses the experts add (FlatObjects' knife, TransparentObjects' glass) are then described
 /// by the continuous pipeline's per-hypothesis annotators the plan puts after their generator
-/// (colour, geometry, shape, class), on those hypotheses alone.
+/// (colour, geometry, shape, class), on those hypotheses alone. A generator with regions (the
+/// rack the tubes are found in) then searches each region as well (SearchRegions), and what it
+/// finds is described the same way.
 /// When `latest` lacks a view the continuous pipeline makes (the loop cut the frame short) and
 /// no hypothesis is kept, the whole plan runs instead, on a fresh Cas of that frame.
 /// Fails when the experts cannot be built or a kept hypothesis is not in `latest`; the experts'
@@ -42,7 +44,8 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
                               const std::string& name,
                               const std::optional<std::vector<int>>& keep = std::nullopt);
 
-/// True when the plan runs something the continuous pipeline does not.
+/// True when the plan runs something the continuous pipeline does not: an expert, or a
+/// generator searching the region of a believed object (region_search.h).
 bool NeedsExperts(const kb::Plan& plan);
 
 }  // namespace sherlock

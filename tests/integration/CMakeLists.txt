@@ -50,3 +50,9 @@ add_dependencies(inspect_experts_test sherlockd sherlock)
 sherlock_test(scenario_test SOURCES daemon_process.cc test_client.cc scenario_test.cc
               LIBS sherlock::client sherlock::base sherlock::engine LABELS integration)
 add_dependencies(scenario_test sherlockd)
+# The chemistry lab's tubes found in their believed rack by the found-in rule (issue 9); as
+# scenario_test, with the sanitizer's annotator budget and Scaled() waits.
+sherlock_test(chemistry_lab_scenario_test
+              SOURCES daemon_process.cc test_client.cc chemistry_lab_scenario_test.cc
+              LIBS sherlock::client sherlock::base sherlock::engine LABELS integration)
+add_dependencies(chemistry_lab_scenario_test sherlockd sherlock sherlock-plan)

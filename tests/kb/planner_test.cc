@@ -180,6 +180,39 @@ TEST(PlannerTest, KnownContainerRestrictsTheGenerators) {
   EXPECT_TRUE(cups->steps[IndexOf(*cups, "OrganizedClusters")].regions.empty());
 }
 
+// The region is the believed object's box, which the planned run searches (region_search.h);
+// the plan shows it under the generator it widens.
+TEST(PlannerTest, TheRegionIsTheBelievedObjectsBox) {
+  CandidateObject rack;
+  rack.id = "obj-4";
+  rack.class_name = "TubeRack";
+  rack.X_WO = Eigen::Isometry3d(Eigen::Translation3d(0.05, 0.40, 0.93));
+  rack.extent_m = {0.22, 0.06, 0.05};
+  VectorBelievedObjects beliefs({rack});
+  auto tubes = PlanFor("(detect (an object (type 'Tube')))", "pr2.yaml", {"empty", {}}, &beliefs);
+  ASSERT_TRUE(tubes.ok()) << tubes.status();
+  const PlannedStep& clusters = tubes->steps[IndexOf(*tubes, "OrganizedClusters")];
+  ASSERT_EQ(clusters.regions.size(), 1u) << tubes->Format();
+  ASSERT_TRUE(clusters.regions[0].X_WO.has_value());
+  EXPECT_TRUE(clusters.regions[0].X_WO->isApprox(*rack.X_WO));
+  EXPECT_EQ(clusters.regions[0].extent_m, rack.extent_m);
+  EXPECT_THAT(tubes->Format(),
+              HasSubstr("4. OrganizedClusters  (prerequisite of Geometry: Cluster)\n"
+                        "     also in #obj-4 (Tube isFoundIn TubeRack), box at 0.05 0.40 0.93 m, "
+                        "0.22 x 0.06 x 0.05 m\n"));
+  // A cached plan searches where the rack is: moving it by 2 cm changes the key, the jitter of
+  // a few millimetres of a standing object's belief does not.
+  auto query = query::Parse("(detect (an object (type 'Tube')))");
+  ASSERT_TRUE(query.ok());
+  const std::string key = Planner::BeliefKey(*query, {rack});
+  CandidateObject jittered = rack;
+  jittered.X_WO->translation() += Eigen::Vector3d(0.002, -0.002, 0.001);
+  EXPECT_EQ(Planner::BeliefKey(*query, {jittered}), key);
+  CandidateObject moved = rack;
+  moved.X_WO->translation().x() += 0.02;
+  EXPECT_NE(Planner::BeliefKey(*query, {moved}), key);
+}
+
 // BeliefKey holds what a plan can read of the beliefs: a classified object appearing or going
 // changes it (and the plan), an unclassified one or a changed colour does not.
 TEST(PlannerTest, BeliefKeyChangesExactlyWithWhatThePlanReads) {
