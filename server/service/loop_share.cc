@@ -21,8 +21,11 @@ double LoopShare::TakeBusyWorkers(Clock::time_point now) {
 }
 
 void LoopShare::ReportPeriod(bool kept, double busy_workers) {
+  const bool flood = busy_workers > kFloodBusyWorkers;
   if (yielding()) {
-    calm_in_row_ = kept ? calm_in_row_ + 1 : 0;
+    // Calm is the loop on time with the flood over: while yielding keeps the loop on time under a
+    // lasting flood, ending it would only cost the loop a period to find the flood still there.
+    calm_in_row_ = kept && !flood ? calm_in_row_ + 1 : 0;
     if (calm_in_row_ >= calm_needed_.load(std::memory_order_relaxed)) {
       yielding_.store(false, std::memory_order_relaxed);
       since_release_ = 0;
@@ -30,7 +33,7 @@ void LoopShare::ReportPeriod(bool kept, double busy_workers) {
     return;
   }
   if (since_release_ >= 0) ++since_release_;
-  if (kept || busy_workers <= kFloodBusyWorkers) return;
+  if (kept || !flood) return;
   // Overran soon after a release: the flood that made it yield is still there.
   const bool flood_lasts = since_release_ >= 0 && since_release_ <= base_calm_;
   const int needed = flood_lasts ? std::min(calm_needed_.load(std::memory_order_relaxed) * 2,

@@ -14,10 +14,9 @@ namespace sherlock {
 /// one busy), the workers yield: QueryService then answers on its SCHED_IDLE workers only, so
 /// that the loop's threads take the CPU they want and the queries get the rest. A loop late for
 /// another reason (other processes' load) is not yielded to: that would only slow the answers.
-/// The workers stop yielding after `calm_periods` periods in a row on time. A flood that makes
-/// the loop overrun again within `calm_periods` of such a release doubles the calm it needs next
-/// time (up to kMaxBackoff times): under a lasting flood the loop loses one period per release,
-/// and releases grow rare.
+/// The workers stop yielding after `calm_periods` periods in a row on time without a flood; a
+/// flood that makes the loop overrun again within `calm_periods` of such a release (floods in
+/// bursts) doubles the calm it needs next time (up to kMaxBackoff times).
 /// Thread-safety: ReportPeriod() and TakeBusyWorkers() from one thread at a time (the loop's);
 /// AddBusy() and the accessors from any.
 class LoopShare {

@@ -14,13 +14,15 @@ namespace {
 constexpr double kFlood = 3.5;
 constexpr double kOneClient = 0.9;
 
+// Periods on time without a flood: calm.
 void Kept(LoopShare& share, int periods) {
-  for (int i = 0; i < periods; ++i) share.ReportPeriod(true, kFlood);
+  for (int i = 0; i < periods; ++i) share.ReportPeriod(true, kOneClient);
 }
 
 TEST(LoopShare, ALoopThatKeepsItsPeriodsIsNeverYieldedTo) {
   LoopShare share(3);
   Kept(share, 1000);
+  for (int i = 0; i < 1000; ++i) share.ReportPeriod(true, kFlood);
   EXPECT_FALSE(share.yielding());
   EXPECT_EQ(share.engagements(), 0u);
 }
@@ -57,6 +59,16 @@ TEST(LoopShare, YieldingEndsAfterTheCalmPeriodsInARow) {
   EXPECT_TRUE(share.yielding());
   Kept(share, 1);
   EXPECT_FALSE(share.yielding());
+}
+
+TEST(LoopShare, YieldingLastsAsLongAsTheFlood) {
+  LoopShare share(3);
+  share.ReportPeriod(false, kFlood);
+  for (int i = 0; i < 1000; ++i) share.ReportPeriod(true, kFlood);
+  EXPECT_TRUE(share.yielding());
+  Kept(share, 3);
+  EXPECT_FALSE(share.yielding());
+  EXPECT_EQ(share.engagements(), 1u);
 }
 
 TEST(LoopShare, AnOverrunWhileYieldingStartsTheCalmAgain) {
