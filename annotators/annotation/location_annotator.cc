@@ -40,10 +40,19 @@ Status LocationAnnotator::Process(Cas& cas, const RunContext& /*context*/) {
   for (Hypothesis& hyp : cas.hypotheses()) {
     const Pose* pose = hyp.Get<Pose>();
     const Geometry* geometry = hyp.Get<Geometry>();
-    if (pose == nullptr || geometry == nullptr || !pose->has_world) continue;
-    const Eigen::Vector3d center_W = pose->X_WO.translation();
-    const Eigen::Vector3d base_W =
-        pose->X_WO * Eigen::Vector3d(0, 0, -0.5 * geometry->extent_m.z() + 0.02);
+    const Cluster* cluster = hyp.Get<Cluster>();
+    Eigen::Vector3d center_W, base_W;
+    if (pose != nullptr && geometry != nullptr && pose->has_world) {
+      center_W = pose->X_WO.translation();
+      base_W = pose->X_WO * Eigen::Vector3d(0, 0, -0.5 * geometry->extent_m.z() + 0.02);
+    } else if (cluster != nullptr && geometry == nullptr) {
+      // No box (a drawer's handle below the counter top, a glass without depth inside): it is
+      // where its generator put it, as the belief state places it (CandidatesFromCas), and it has
+      // no base apart from that.
+      center_W = base_W = *cas.frame().X_WC * cluster->centroid_C;
+    } else {
+      continue;
+    }
     const MapRegion* best = nullptr;
     double best_volume = std::numeric_limits<double>::max();
     for (const MapRegion& region : map_.regions) {

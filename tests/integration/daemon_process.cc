@@ -148,7 +148,7 @@ std::string ClassifyingPipeline() {
   std::ofstream(path) << "name: classifying\nannotators:\n"
                       << "  - DepthToCloud\n  - OrganizedNormals\n  - SupportPlanes\n"
                       << "  - OrganizedClusters\n  - Color\n  - Geometry\n  - Shape\n"
-                      << "  - VfhDescriptor\n  - Classifier\n";
+                      << "  - VfhDescriptor\n  - Classifier\n  - Location\n";
   return path;
 }
 

@@ -65,8 +65,10 @@ std::string LoopConfig(double rate_hz);
 
 /// Writes the continuous pipeline with the classifier (config/models/scenes-rf.yml) to a fresh
 /// file; returns its path. With it the belief state knows each object's class (the inspect rules
-/// and class queries read it); task-specific experts (FlatObjects, TransparentObjects,
-/// HandleDetector) are not in it: the planner adds them for the queries that need them.
+/// and class queries read it), and Location gives each the region of the scene's semantic map it
+/// is on (the daemon gives a built-in scene its own map); task-specific experts (FlatObjects,
+/// TransparentObjects, HandleDetector) are not in it: the planner adds them for the queries that
+/// need them.
 std::string ClassifyingPipeline();
 
 }  // namespace sherlock::testing

@@ -21,3 +21,6 @@ sherlock_test(flat_objects_test SOURCES expert_scene.cc flat_objects_test.cc LIB
 # find them, per-class confusion on 20 unseen seeds.
 sherlock_test(cutlery_classification_test SOURCES expert_scene.cc cutlery_classification_test.cc
               LIBS sherlock::annotators)
+# The breakfast drawers' handles on their drawers of the semantic map (Location), 10 unseen seeds.
+sherlock_test(drawer_handles_test SOURCES expert_scene.cc drawer_handles_test.cc
+              LIBS sherlock::annotators)
