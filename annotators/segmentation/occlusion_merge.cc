@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "annotators/common/union_find.h"
@@ -107,6 +108,39 @@ class StaleStats {
  private:
   std::vector<char> stale_;
 };
+
+// `upper` stands on `lower`: it begins where `lower` ends (within kStackTolerance_m) and its
+// footprint's centre is over `lower`'s. A white bowl on a white plate meets it at a crease and
+// agrees in colour, yet it is another object; the inside and outside of one mug overlap in height.
+constexpr float kStackTolerance_m = 0.008f;
+
+bool StandsOn(const ClusterPart& upper, const ClusterPart& lower) {
+  return upper.bottom_height_m >= lower.top_height_m - kStackTolerance_m &&
+         (upper.footprint_uv_m - lower.footprint_uv_m).norm() < lower.footprint_radius_m;
+}
+
+// The image columns a part spans, over all its rows.
+std::pair<int, int> ColumnSpan(const ClusterPart& part) {
+  int lo = std::numeric_limits<int>::max(), hi = -1;
+  for (size_t r = 0; r < part.min_x.size(); ++r) {
+    if (part.min_x[r] < 0) continue;
+    lo = std::min(lo, part.min_x[r]);
+    hi = std::max(hi, part.max_x[r]);
+  }
+  return {lo, hi};
+}
+
+// The narrower part's columns lie mostly (kWithinShare) within the wider one's.
+constexpr float kWithinShare = 0.6f;
+
+bool SeenWithin(const ClusterPart& a, const ClusterPart& b) {
+  const auto [a_lo, a_hi] = ColumnSpan(a);
+  const auto [b_lo, b_hi] = ColumnSpan(b);
+  if (a_hi < 0 || b_hi < 0) return false;
+  const int shared = std::min(a_hi, b_hi) - std::max(a_lo, b_lo) + 1;
+  const int narrower = std::min(a_hi - a_lo, b_hi - b_lo) + 1;
+  return shared >= kWithinShare * static_cast<float>(narrower);
+}
 
 }  // namespace
 
@@ -256,7 +290,9 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     if (a.support != b.support) continue;
     const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points;
     const bool same_colour = (Chroma(a.mean_rgb) - Chroma(b.mean_rgb)).norm() < kChromaAgreement;
-    if (fragment || same_colour) groups.Join(pair.first, pair.second);
+    if (fragment || (same_colour && !StandsOn(a, b) && !StandsOn(b, a))) {
+      groups.Join(pair.first, pair.second);
+    }
   }
   std::vector<char> grown(parts.size(), 0);
   for (size_t p = 0; p < parts.size(); ++p) {
@@ -266,8 +302,19 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     ClusterPart& source = parts[p];
     const float wt = static_cast<float>(target.pixels.size());
     const float ws = static_cast<float>(source.pixels.size());
-    target.mean_rgb = (wt * target.mean_rgb + ws * source.mean_rgb) / std::max(1.f, wt + ws);
+    const float sum = std::max(1.f, wt + ws);
+    target.mean_rgb = (wt * target.mean_rgb + ws * source.mean_rgb) / sum;
     target.top_height_m = std::max(target.top_height_m, source.top_height_m);
+    target.bottom_height_m = std::min(target.bottom_height_m, source.bottom_height_m);
+    // The union's footprint: its centre is the weighted mean, and its RMS radius about that
+    // centre follows from each piece's radius and offset (the parallel-axis rule), exactly.
+    const Eigen::Vector2f centre = (wt * target.footprint_uv_m + ws * source.footprint_uv_m) / sum;
+    const float spread = wt * (target.footprint_radius_m * target.footprint_radius_m +
+                               (target.footprint_uv_m - centre).squaredNorm()) +
+                         ws * (source.footprint_radius_m * source.footprint_radius_m +
+                               (source.footprint_uv_m - centre).squaredNorm());
+    target.footprint_uv_m = centre;
+    target.footprint_radius_m = std::sqrt(spread / sum);
     grown[root] = 1;
     for (int32_t i : source.pixels) part_of_pixel[i] = root;
     target.pixels.insert(target.pixels.end(), source.pixels.begin(), source.pixels.end());
@@ -297,6 +344,11 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
       if (std::abs(pa.top_height_m - pb.top_height_m) > kRimAgreement_m) continue;
       const float radii = pa.footprint_radius_m + pb.footprint_radius_m;
       if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radii) continue;
+      // The inside of a bowl is seen through its opening, between the columns of its outside;
+      // two products side by side with level tops are seen next to each other.
+      stale.RefreshIfStale(cloud, parts, a);
+      stale.RefreshIfStale(cloud, parts, b);
+      if (!SeenWithin(pa, pb)) continue;
       const bool keep_a = pa.pixels.size() >= pb.pixels.size();
       ClusterPart& keep = keep_a ? pa : pb;
       ClusterPart& drop = keep_a ? pb : pa;

@@ -40,7 +40,9 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 /// Joins parts that touch along a concave crease (depth-continuous neighbours with different
 /// parts) when they are one object cut by its own concavity — the inside of a bowl or mug against
 /// its outside: their chromaticities agree, or one of them is a fragment smaller than
-/// `fragment_points` sharing a long boundary. Stacked boxes of different print stay apart.
+/// `fragment_points` sharing a long boundary. Stacked boxes of different print stay apart, and so
+/// does a part standing on another of its colour (a white bowl on a white plate). A joined part
+/// takes the union's footprint (centre and RMS radius) and height range.
 /// `part_of_pixel` gives each pixel's index into `parts` (-1 for none) and is kept up to date.
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
                           size_t fragment_points, std::vector<int32_t>& part_of_pixel,
@@ -49,7 +51,9 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
 /// Joins parts whose footprints on the support nearly share a centre (closer than 1.5 times the
 /// sum of their RMS radii), whose tops agree within 2 cm and whose height ranges overlap by
 /// `vertical_overlap_m`: the inside of a bowl or mug and its outside, cut by the depth jump at the
-/// rim. A stacked box starts where the box below it ends, so it stays apart.
+/// rim. A stacked box starts where the box below it ends, so it stays apart; the narrower part's
+/// image columns must lie mostly within the wider one's (an inside seen through its opening), so
+/// two products side by side with level tops stay apart too.
 void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m,
                            std::vector<ClusterPart>& parts);
 
