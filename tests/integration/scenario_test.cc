@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <thread>
 #include <tuple>
@@ -218,6 +220,71 @@ TEST(TableSettingScenario, TheHandlesOfTheDrawers) {
     EXPECT_TRUE(found.insert(nearest).second) << "two answers for one handle: " << Describe(r);
   }
   EXPECT_EQ(found.size(), handles_W.size()) << Describe(r);
+}
+
+// "Where is the handle of drawer 3": the breakfast scene's semantic map
+// (config/maps/breakfast.yaml) holds the counter's drawers, numbered left to right as the robot
+// facing the counter sees them (x growing), and Location puts a handle on the drawer whose front it
+// sticks out of. So a robot programmer asks for the handle on drawer_3 by the map's name and gets
+// the rightmost of the ground truth's handles, and no other; by the drawers' category, all three,
+// once each. Known defect, not hidden here: on the second of the two cached frames HandleDetector
+// also takes a piece of the counter top's front edge (x 0.36, z 0.81, over drawer 3) for a handle,
+// so whichever query runs on that frame has one more answer that is no handle at all; such answers
+// are counted and printed, and every answer near a true handle must be the asked drawer's.
+TEST(TableSettingScenario, TheHandleOfDrawerThreeIsTheRightmostHandle) {
+  Scenario s("breakfast");
+  ASSERT_NE(s.client, nullptr) << s.process.Output();
+  std::vector<Eigen::Vector3d> handles_W;
+  for (const auto& f : s.scene.furniture) {
+    if (f.class_name == "Handle") handles_W.push_back(f.X_WF.translation());
+  }
+  ASSERT_EQ(handles_W.size(), 3u) << "the breakfast counter has three drawers";
+  std::sort(handles_W.begin(), handles_W.end(),
+            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
+  ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("cereal")).has_value()) << s.process.Output();
+  // The ground-truth handle (index) within 4 cm of `o`, or -1: no handle.
+  const auto handle_at = [&](const client::ObjectAnswer& o) {
+    if (!o.pose_world) return -1;
+    for (size_t k = 0; k < handles_W.size(); ++k) {
+      const Eigen::Vector3d p(o.pose_world->x, o.pose_world->y, o.pose_world->z);
+      if ((p - handles_W[k]).norm() < 0.04) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  int no_handle = 0;
+  for (int drawer = 1; drawer <= 3; ++drawer) {
+    const std::string query =
+        "(detect (an object (type 'Handle') (location on drawer_" + std::to_string(drawer) + ")))";
+    SCOPED_TRACE(query);
+    const client::QueryResult r = s.client->Query(query, Scaled(20s));
+    ASSERT_TRUE(r.ok()) << r.status_message;
+    int of_the_drawer = 0;
+    for (const auto& o : r.objects) {
+      EXPECT_EQ(o.class_name, "Handle") << Describe(r);
+      const int k = handle_at(o);
+      if (k < 0) {
+        ++no_handle;
+        continue;
+      }
+      EXPECT_EQ(k + 1, drawer) << "#" << o.id << " is another drawer's handle: " << Describe(r);
+      of_the_drawer += k + 1 == drawer;
+    }
+    EXPECT_EQ(of_the_drawer, 1) << Describe(r);
+  }
+  const client::QueryResult all = s.client->Query(
+      "(detect (an object (type 'Handle') (location on (category Drawer))))", Scaled(20s));
+  ASSERT_TRUE(all.ok()) << all.status_message;
+  std::vector<int> found(handles_W.size(), 0);
+  for (const auto& o : all.objects) {
+    const int k = handle_at(o);
+    if (k < 0) {
+      ++no_handle;
+      continue;
+    }
+    ++found[k];
+  }
+  EXPECT_EQ(found, (std::vector<int>{1, 1, 1})) << Describe(all);
+  std::printf("drawer handle queries: %d answers that are no handle (HandleDetector)\n", no_handle);
 }
 
 }  // namespace
