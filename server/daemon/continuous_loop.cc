@@ -185,16 +185,17 @@ void ContinuousLoop::Run(const std::stop_token& stop) {
       std::lock_guard lock(mu_);
       ++stats_.iterations;
     }
-    tick += period;
     const auto now = Clock::now();
-    const bool overran = now > tick;
-    if (overran) {  // skip the missed periods instead of running them late
+    const double used_periods =
+        std::chrono::duration<double>(now - tick) / std::chrono::duration<double>(period);
+    tick += period;
+    if (now > tick) {  // overran: skip the missed periods instead of running them late
       const auto missed = (now - tick) / period + 1;
       tick += missed * period;
       std::lock_guard lock(mu_);
       stats_.skipped += static_cast<uint64_t>(missed);
     }
-    if (period_observer_) period_observer_(!overran);
+    if (period_observer_) period_observer_(used_periods);
     std::unique_lock lock(sleep_mu);
     sleep_cv.wait_until(lock, stop, tick, [] { return false; });
   }

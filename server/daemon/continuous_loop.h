@@ -39,8 +39,9 @@ struct LoopFreshness {
 
 /// Called on the loop thread after each frame with the analysed Cas.
 using CasConsumer = std::function<void(const std::shared_ptr<const Cas>&, const FrameReport&)>;
-/// Called on the loop thread after each iteration: whether it ended within its period.
-using PeriodObserver = std::function<void(bool kept_period)>;
+/// Called on the loop thread after each iteration with the time from its scheduled start to its
+/// end, in periods (above 1: it overran its period).
+using PeriodObserver = std::function<void(double used_periods)>;
 
 /// Runs the continuous pipeline on frames from a source at a fixed rate, on a thread of its own.
 /// Policy: an iteration that overruns its period does not queue the missed periods; the next one

@@ -286,9 +286,19 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
       config.annotator_timeout_ms,
       [raw](const std::shared_ptr<const Cas>& cas, const FrameReport&) { raw->Consume(cas); });
   if (d->loop_share) {
-    d->loop->SetPeriodObserver([raw](bool kept) {
-      raw->loop_share->ReportPeriod(kept,
-                                    raw->loop_share->TakeBusyWorkers(LoopShare::Clock::now()));
+    d->loop->SetPeriodObserver([raw](double used_periods) {
+      LoopShare& share = *raw->loop_share;
+      const bool was_yielding = share.yielding();
+      share.ReportPeriod(used_periods, share.TakeBusyWorkers(LoopShare::Clock::now()));
+      if (share.yielding() == was_yielding) return;
+      if (share.yielding()) {
+        std::fprintf(stderr,
+                     "sherlockd: the loop used %.0f%% of a period under a flood of queries; they "
+                     "are answered at SCHED_IDLE until %d periods are calm\n",
+                     100 * used_periods, share.calm_periods_needed());
+      } else {
+        std::fprintf(stderr, "sherlockd: the flood of queries is over; normal workers again\n");
+      }
     });
   }
   d->made_loop = d->loop.get();

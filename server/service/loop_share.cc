@@ -20,8 +20,9 @@ double LoopShare::TakeBusyWorkers(Clock::time_point now) {
   return std::chrono::duration<double>(busy) / std::chrono::duration<double>(span);
 }
 
-void LoopShare::ReportPeriod(bool kept, double busy_workers) {
+void LoopShare::ReportPeriod(double used_periods, double busy_workers) {
   const bool flood = busy_workers > kFloodBusyWorkers;
+  const bool kept = used_periods <= 1.0;
   if (yielding()) {
     // Calm is the loop on time with the flood over: while yielding keeps the loop on time under a
     // lasting flood, ending it would only cost the loop a period to find the flood still there.
@@ -33,8 +34,8 @@ void LoopShare::ReportPeriod(bool kept, double busy_workers) {
     return;
   }
   if (since_release_ >= 0) ++since_release_;
-  if (kept || !flood) return;
-  // Overran soon after a release: the flood that made it yield is still there.
+  if (used_periods <= kLatePeriods || !flood) return;
+  // Late soon after a release: the flood that made it yield is still there.
   const bool flood_lasts = since_release_ >= 0 && since_release_ <= base_calm_;
   const int needed = flood_lasts ? std::min(calm_needed_.load(std::memory_order_relaxed) * 2,
                                             base_calm_ * kMaxBackoff)

@@ -266,13 +266,13 @@ TEST(QueryServiceTest, WhileTheLoopIsLateTheIdleClassWorkersAnswer) {
   EXPECT_EQ(policy.load(), SCHED_OTHER);
   EXPECT_EQ(s.service->stats().answered_yielding, 0u);
 
-  share.ReportPeriod(false, LoopShare::kFloodBusyWorkers + 1);
+  share.ReportPeriod(1.5, LoopShare::kFloodBusyWorkers + 1);
   ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
   EXPECT_EQ(policy.load(), SCHED_IDLE);
   EXPECT_EQ(s.service->stats().answered_yielding, 1u);
 
-  share.ReportPeriod(true, 0);
-  share.ReportPeriod(true, 0);
+  share.ReportPeriod(0.5, 0);
+  share.ReportPeriod(0.5, 0);
   ASSERT_TRUE(c->Query("(detect (an object))", 5s).ok());
   EXPECT_EQ(policy.load(), SCHED_OTHER);
   EXPECT_EQ(s.service->stats().answered_yielding, 1u);
