@@ -31,9 +31,9 @@ struct QueryConfig {
   /// Added to sherlockd's nice value for the query workers, 0 to 19 (QueryServiceOptions::
   /// worker_nice). Default: 0.
   int nice = 0;
-  /// While the continuous loop is late, queries are answered by SCHED_IDLE workers only
-  /// (LoopShare), until the loop has kept this many periods in a row; 0 to 100000, 0 turns the
-  /// policy off. Default: 30 (LoopShare::kDefaultCalmPeriods).
+  /// While a flood of queries makes the continuous loop late, queries are answered by
+  /// SCHED_IDLE workers only (LoopShare), until this many periods in a row were on time without
+  /// a flood; 0 to 100000, 0 turns the policy off. Default: 30 (LoopShare::kDefaultCalmPeriods).
   int loop_calm_periods = 30;
   /// Queries waiting for a worker before new ones are answered "busy". Default: 256.
   int max_queued = 256;
