@@ -57,8 +57,9 @@ const AnnotatorDescriptor& HandleDetectorAnnotator::Descriptor() {
            {"min_pixels", ParameterType::kInt, int64_t{40}, "smallest handle in pixels"},
            {"up_facing", ParameterType::kDouble, 0.8,
             "pixels whose |normal . up| exceeds this face up and are no handle's front"},
-           {"min_on_front", ParameterType::kDouble, 0.45,
-            "share of the valid pixels around a handle that must lie on its front"}},
+           {"min_on_front", ParameterType::kDouble, 0.82,
+            "share of the valid pixels around a handle, those facing up left out, that must lie "
+            "on its front"}},
       .cost_ms = 50.0,  // experts_bench, breakfast scene
   };
   return d;
@@ -209,7 +210,10 @@ Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
           length < 2.5 * width) {
         continue;
       }
-      // A handle stands on the front: most of the valid pixels around it lie on the plane.
+      // A handle stands on the front: most of the valid pixels around it lie on the plane. The
+      // pixels that face up are left out: seen from above, a handle's own top face borders its
+      // front face (half of the ring), while a counter's edge has the counter top above it and
+      // the front only below.
       cv::Mat component = (labels == l);
       cv::Mat ring;
       cv::dilate(component, ring, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
@@ -218,7 +222,9 @@ Status HandleDetectorAnnotator::Process(Cas& cas, const RunContext& context) {
       for (int y = 0; y < h; ++y) {
         const uint8_t* row = ring.ptr<uint8_t>(y);
         for (int x = 0; x < w; ++x) {
-          if (!row[x] || !OrganizedCloud::Valid(cloud->at(x, y))) continue;
+          if (!row[x] || !OrganizedCloud::Valid(cloud->at(x, y)) || excluded.at<uint8_t>(y, x)) {
+            continue;
+          }
           ++around;
           on += on_front.at<uint8_t>(y, x);
         }

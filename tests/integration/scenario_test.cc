@@ -227,10 +227,9 @@ TEST(TableSettingScenario, TheHandlesOfTheDrawers) {
 // facing the counter sees them (x growing), and Location puts a handle on the drawer whose front it
 // sticks out of. So a robot programmer asks for the handle on drawer_3 by the map's name and gets
 // the rightmost of the ground truth's handles, and no other; by the drawers' category, all three,
-// once each. Known defect, not hidden here: on the second of the two cached frames HandleDetector
-// also takes a piece of the counter top's front edge (x 0.36, z 0.81, over drawer 3) for a handle,
-// so whichever query runs on that frame has one more answer that is no handle at all; such answers
-// are counted and printed, and every answer near a true handle must be the asked drawer's.
+// once each. No answer may be anything but a true handle: HandleDetector once took a piece of the
+// counter top's front edge (x 0.36, z 0.81, over drawer 3) for a handle on one of the daemon's
+// frames.
 TEST(TableSettingScenario, TheHandleOfDrawerThreeIsTheRightmostHandle) {
   Scenario s("breakfast");
   ASSERT_NE(s.client, nullptr) << s.process.Output();
@@ -284,7 +283,7 @@ TEST(TableSettingScenario, TheHandleOfDrawerThreeIsTheRightmostHandle) {
     ++found[k];
   }
   EXPECT_EQ(found, (std::vector<int>{1, 1, 1})) << Describe(all);
-  std::printf("drawer handle queries: %d answers that are no handle (HandleDetector)\n", no_handle);
+  EXPECT_EQ(no_handle, 0) << "answers to the drawer handle queries that are no handle";
 }
 
 }  // namespace

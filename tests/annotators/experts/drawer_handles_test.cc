@@ -2,8 +2,8 @@
 // drawer_3, left to right as the robot facing the counter sees them) and the handles
 // HandleDetector finds: Location puts each on the drawer it sticks out of, though a handle has no
 // Geometry box (nothing of it stands above a support) and so is placed at its Cluster's centroid.
-// Render seeds 7201-7210, never used to build either. Also counted: HandleDetector's hypotheses
-// that are no handle of the ground truth (the counter top's front edge, on some seeds).
+// Render seeds 7201-7210, never used to build either. None of HandleDetector's hypotheses may be
+// other than a handle of the ground truth (the counter top's front edge once was, on some seeds).
 
 #include <gtest/gtest.h>
 
@@ -78,6 +78,7 @@ TEST(DrawerHandles, EachHandleIsOnItsDrawerNumberedLeftToRight) {
       "breakfast seeds 7201-7210: %d handles on their drawers (of %d), %d hypotheses of "
       "HandleDetector that are no handle\n",
       located, 3 * seeds, not_handles);
+  EXPECT_EQ(not_handles, 0) << "the counter top's front edge or another surface taken for a handle";
 }
 
 }  // namespace
