@@ -227,7 +227,17 @@ Result<size_t> SearchRegions(const Registry& registry, Executor& executor, const
   }
   if (found.empty()) return first_new;
   const std::vector<Hypothesis>& before = cas.hypotheses();
-  const std::vector<char> split = SplitByFound(before, found);
+  std::vector<char> split = SplitByFound(before, found);
+  // Only a container is split into what was found in it (the rack the whole-frame search joined
+  // with its tubes); an object standing on the region's top (the bowl on the plate) stays whole,
+  // and what the finer search found of it are its fragments.
+  for (size_t i = 0; i < before.size(); ++i) {
+    if (!split[i]) continue;
+    split[i] = std::any_of(found.begin(), found.end(), [&](const Found& f) {
+      return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
+             IsContainer(before[i], f.region_top, *cloud);
+    });
+  }
   // A found part of a hypothesis that stays whole is that object's part (a fragment of the bowl
   // on the plate), unless the hypothesis is the container itself (the rack with its tubes).
   std::erase_if(found, [&](const Found& f) {
