@@ -1,6 +1,7 @@
 #include "server/daemon/perception_handler.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -17,20 +18,49 @@
 namespace sherlock {
 namespace {
 
-// Gives planned hypotheses the id of the belief-state object they coincide with.
+// Whether two boxes could be one object seen twice: their sizes, sorted, agree within
+// kSameSizeM or a third on every axis. Without a box (a glass has no depth inside) any size goes.
+constexpr double kSameSizeM = 0.03;
+
+bool SameSize(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  if (a.isZero() || b.isZero()) return true;
+  std::array<double, 3> x{a.x(), a.y(), a.z()}, y{b.x(), b.y(), b.z()};
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  for (size_t k = 0; k < 3; ++k) {
+    if (std::abs(x[k] - y[k]) > std::max(kSameSizeM, std::max(x[k], y[k]) / 3)) return false;
+  }
+  return true;
+}
+
+// Gives planned hypotheses the id of the belief-state object they coincide with: within 5 cm and
+// of a like size, nearest pairs first, each id once. A tube found in its rack, 4.8 cm from the
+// rack's centre, is not the rack.
 void AdoptBeliefIds(std::vector<kb::CandidateObject>& planned,
                     const std::vector<kb::CandidateObject>& believed) {
-  for (auto& c : planned) {
-    if (!c.X_WO) continue;
-    double best = 0.05;
-    for (const auto& b : believed) {
-      if (!b.X_WO) continue;
-      const double d = (c.X_WO->translation() - b.X_WO->translation()).norm();
-      if (d < best) {
-        best = d;
-        c.id = b.id;
+  constexpr double kSamePlaceM = 0.05;
+  struct Pair {
+    double distance;
+    size_t planned, believed;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < planned.size(); ++i) {
+    if (!planned[i].X_WO) continue;
+    for (size_t j = 0; j < believed.size(); ++j) {
+      if (!believed[j].X_WO) continue;
+      const double d = (planned[i].X_WO->translation() - believed[j].X_WO->translation()).norm();
+      if (d < kSamePlaceM && SameSize(planned[i].extent_m, believed[j].extent_m)) {
+        pairs.push_back({d, i, j});
       }
     }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<char> named(planned.size(), 0), taken(believed.size(), 0);
+  for (const Pair& p : pairs) {
+    if (named[p.planned] || taken[p.believed]) continue;
+    planned[p.planned].id = believed[p.believed].id;
+    named[p.planned] = taken[p.believed] = 1;
   }
 }
 

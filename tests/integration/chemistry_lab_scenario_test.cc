@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <thread>
 
 #include "daemon_process.h"
@@ -100,6 +101,13 @@ TEST(ChemistryLabScenario, TheTubesAreFoundInTheRackOnceTheRackIsKnown) {
     }
     EXPECT_EQ(near, 1) << tube->id << " at " << tube->X_WO.translation().transpose() << ": "
                        << Describe(r);
+  }
+  // No tube is answered under the rack's id (an inspect or track of it would reach the rack),
+  // and no two answers share one.
+  std::set<std::string> ids;
+  for (const auto& o : r.objects) {
+    EXPECT_NE(o.id, believed->id) << "a tube answered as the rack: " << Describe(r);
+    EXPECT_TRUE(ids.insert(o.id).second) << "two answers are #" << o.id << ": " << Describe(r);
   }
 
   // The plan for it (sherlock plan with the believed rack) shows the found-in rule's region.
