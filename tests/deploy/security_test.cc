@@ -117,7 +117,7 @@ TEST_F(SecurityTest, APermittedClientIsServedARestrictedOneRefusedAPlainOneSeesN
 
 TEST_F(SecurityTest, StartUpCostOfSecurity) {
   const int secure_domain = TestDomain();
-  const int plain_domain = (secure_domain + 45) % 90 + 1;
+  const int plain_domain = TestDomain(1);
   ChildProcess secure(
       {BinaryPath("sherlockd"), "--config", config_, "--domain", std::to_string(secure_domain)},
       Secure("daemon"));

@@ -23,6 +23,7 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::ClassifyingPipeline;
+using testing::Describe;
 using testing::LoopConfig;
 using testing::RunCommand;
 using testing::Scaled;
@@ -31,18 +32,6 @@ using testing::WriteConfig;
 
 double Distance(const client::Pose& p, const Eigen::Vector3d& truth_W) {
   return (Eigen::Vector3d(p.x, p.y, p.z) - truth_W).norm();
-}
-
-std::string Describe(const client::QueryResult& r) {
-  std::string out = r.status_message;
-  for (const auto& o : r.objects) {
-    out += "\n  #" + o.id + " (" + o.class_name + ")";
-    if (o.pose_world) {
-      out += " at " + std::to_string(o.pose_world->x) + " " + std::to_string(o.pose_world->y) +
-             " " + std::to_string(o.pose_world->z);
-    }
-  }
-  return out;
 }
 
 // The believed object of class `class_name` within 5 cm (in the bench's plane) of `truth`, once

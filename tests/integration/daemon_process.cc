@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -85,11 +87,32 @@ std::string BinaryPath(const std::string& name) {
   return std::string(SHERLOCK_BINARY_DIR) + "/bin/" + name;
 }
 
-int TestDomain() {
+int TestDomain(int which) {
+  // Per test and `which`, one domain, the same on every call.
+  static std::map<std::string, int> taken;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return 1 + static_cast<int>(std::hash<std::string>{}(std::string(info->test_suite_name()) + "." +
-                                                       info->name()) %
-                              90);
+  const std::string key =
+      std::string(info->test_suite_name()) + "." + info->name() + "#" + std::to_string(which);
+  if (const auto it = taken.find(key); it != taken.end()) return it->second;
+  constexpr int kDomains = 90;
+  const int first = static_cast<int>(std::hash<std::string>{}(key) % kDomains);
+  // The hash alone gave nine pairs of the 45 integration tests one domain (a plain daemon of
+  // TaskTest answered the client SecurityTest expected to see nothing), so each domain is also
+  // held by an exclusive lock on a file until this process ends: a test running beside this
+  // one (ctest -j) takes the next free domain.
+  for (int k = 0; k < kDomains; ++k) {
+    const int domain = 1 + (first + k) % kDomains;
+    const std::string path = "/tmp/sherlock-test-domain-" + std::to_string(domain) + ".lock";
+    const int fd = open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) {  // fd stays open: the lock lasts with the process
+      taken[key] = domain;
+      return domain;
+    }
+    close(fd);
+  }
+  ADD_FAILURE() << "all " << kDomains << " test domains are held by other test processes";
+  return 1 + first;
 }
 
 int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeout_ms) {

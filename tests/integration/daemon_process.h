@@ -36,8 +36,10 @@ class ChildProcess {
 /// Path of a built executable: bin/<name> under the build folder.
 std::string BinaryPath(const std::string& name);
 
-/// A DDS domain of the test's own (from the test's name), so parallel tests never meet.
-int TestDomain();
+/// A DDS domain in 1..90 of the test's own, so parallel tests never meet: the same for the same
+/// test and `which` (a test that needs two passes 0 and 1), held by a file lock until the process
+/// ends so that no test running beside it gets it.
+int TestDomain(int which = 0);
 
 /// Runs a command to completion; returns its exit code and puts its stdout in `out`.
 int RunCommand(const std::vector<std::string>& argv, std::string& out, int timeout_ms = 20000);

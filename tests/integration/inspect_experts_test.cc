@@ -31,7 +31,7 @@ using testing::WriteConfig;
 
 struct Daemon {
   explicit Daemon(const std::string& scene)
-      : domain(TestDomain() + (scene == "breakfast" ? 0 : 1)),
+      : domain(TestDomain(scene == "breakfast" ? 0 : 1)),
         process({BinaryPath("sherlockd"), "--config",
                  WriteConfig("source: {type: scene, scene: " + scene +
                              ", cached_frames: 2}\npipeline: " + ClassifyingPipeline() + "\n" +

@@ -82,7 +82,7 @@ TEST(ReplayWorldTest, ARecordingFromOneDaemonFillsTheWorldOfAnother) {
   const std::string config = WriteConfig("source: {type: dds}\n" + testing::LoopConfig(2));
   const std::string wait_ms = std::to_string(Scaled(20s).count());
   const int domain_a = TestDomain();
-  const int domain_b = domain_a + 100;  // TestDomain() gives 1..90: no other test is there
+  const int domain_b = TestDomain(1);
   ChildProcess daemon_a(
       {BinaryPath("sherlockd"), "--config", config, "--domain", std::to_string(domain_a)});
   auto a = testing::Connect(domain_a);

@@ -25,6 +25,7 @@ using namespace std::chrono_literals;
 using testing::BinaryPath;
 using testing::ChildProcess;
 using testing::ClassifyingPipeline;
+using testing::Describe;
 using testing::LoopConfig;
 using testing::Scaled;
 using testing::TestDomain;
@@ -78,19 +79,6 @@ std::optional<client::WorldObject> WaitForBelieved(client::Client& c, const Scen
     }
   }
   return std::nullopt;
-}
-
-// "id (class) at x y" of every answer, for failure messages.
-std::string Describe(const client::QueryResult& r) {
-  std::string out = r.status_message;
-  for (const auto& o : r.objects) {
-    out += "\n  #" + o.id + " (" + o.class_name + ")";
-    if (o.pose_world) {
-      out += " at " + std::to_string(o.pose_world->x) + " " + std::to_string(o.pose_world->y) +
-             " " + std::to_string(o.pose_world->z);
-    }
-  }
-  return out;
 }
 
 // The green cereal box (a KnusperHonig, which the ontology says is a Cereal, so Food) answers
@@ -189,15 +177,24 @@ TEST(TableSettingScenario, TheSpoonIsTheOnlySpoonAndTheKnifeTheOnlyKnife) {
   }
 }
 
+// The ground truth's handles (their centres in the world), left to right as the robot facing the
+// counter sees them (x growing): drawer_1 to drawer_3 of the breakfast map.
+std::vector<Eigen::Vector3d> HandlesLeftToRight(const Scene& scene) {
+  std::vector<Eigen::Vector3d> handles_W;
+  for (const auto& f : scene.furniture) {
+    if (f.class_name == "Handle") handles_W.push_back(f.X_WF.translation());
+  }
+  std::sort(handles_W.begin(), handles_W.end(),
+            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
+  return handles_W;
+}
+
 // The drawers under the counter are opened by their handles: a query for handles plans the
 // handle detector, whose answers are the ground truth's handles.
 TEST(TableSettingScenario, TheHandlesOfTheDrawers) {
   Scenario s("breakfast");
   ASSERT_NE(s.client, nullptr) << s.process.Output();
-  std::vector<Eigen::Vector3d> handles_W;
-  for (const auto& f : s.scene.furniture) {
-    if (f.class_name == "Handle") handles_W.push_back(f.X_WF.translation());
-  }
+  const std::vector<Eigen::Vector3d> handles_W = HandlesLeftToRight(s.scene);
   ASSERT_EQ(handles_W.size(), 3u) << "the breakfast counter has three drawers";
   ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("cereal")).has_value()) << s.process.Output();
   const client::QueryResult r =
@@ -233,13 +230,8 @@ TEST(TableSettingScenario, TheHandlesOfTheDrawers) {
 TEST(TableSettingScenario, TheHandleOfDrawerThreeIsTheRightmostHandle) {
   Scenario s("breakfast");
   ASSERT_NE(s.client, nullptr) << s.process.Output();
-  std::vector<Eigen::Vector3d> handles_W;
-  for (const auto& f : s.scene.furniture) {
-    if (f.class_name == "Handle") handles_W.push_back(f.X_WF.translation());
-  }
+  const std::vector<Eigen::Vector3d> handles_W = HandlesLeftToRight(s.scene);
   ASSERT_EQ(handles_W.size(), 3u) << "the breakfast counter has three drawers";
-  std::sort(handles_W.begin(), handles_W.end(),
-            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
   ASSERT_TRUE(WaitForBelieved(*s.client, s.Truth("cereal")).has_value()) << s.process.Output();
   // The ground-truth handle (index) within 4 cm of `o`, or -1: no handle.
   const auto handle_at = [&](const client::ObjectAnswer& o) {

@@ -16,4 +16,16 @@ std::unique_ptr<client::Client> Connect(int domain) {
   return c.ok() ? std::move(c.value()) : nullptr;
 }
 
+std::string Describe(const client::QueryResult& r) {
+  std::string out = r.status_message;
+  for (const auto& o : r.objects) {
+    out += "\n  #" + o.id + " (" + o.class_name + ")";
+    if (o.pose_world) {
+      out += " at " + std::to_string(o.pose_world->x) + " " + std::to_string(o.pose_world->y) +
+             " " + std::to_string(o.pose_world->z);
+    }
+  }
+  return out;
+}
+
 }  // namespace sherlock::testing
