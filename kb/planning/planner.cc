@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "engine/annotator/makes_hypotheses.h"
 #include "engine/cas/views.h"
 #include "engine/query/keywords.h"
 #include "engine/query/printer.h"
@@ -479,10 +480,6 @@ class PlanBuilder {
       const OutputSpec* out = e.descriptor->Output(need.type);
       return out != nullptr && out->is_view == need.is_view;
     });
-  }
-
-  static bool MakesHypotheses(const AnnotatorDescriptor& d) {
-    return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
   }
 
   // The general generators miss what a specialised one is made for (3D clusters do not see a

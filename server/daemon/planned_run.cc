@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/annotator/makes_hypotheses.h"
 #include "server/daemon/region_search.h"
 
 namespace sherlock {
@@ -27,10 +28,6 @@ Result<PlannedRun> RunWhole(const Registry& registry, Executor& executor, const 
   run.annotators = plan.steps.size();
   for (const kb::PlannedStep& step : plan.steps) run.experts.push_back(step.annotator);
   return run;
-}
-
-bool MakesHypotheses(const AnnotatorDescriptor& d) {
-  return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
 }
 
 bool SearchesARegion(const kb::PlannedStep& step) {

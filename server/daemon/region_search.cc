@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/annotator/makes_hypotheses.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/type_system.h"
 #include "engine/cas/views.h"
@@ -14,10 +15,6 @@ namespace {
 // Two hypotheses are one region of pixels when their overlap is more than this share of their
 // union; a hypothesis is split by the found ones when they cover more than this share of it.
 constexpr double kSameShare = 0.5;
-
-bool MakesHypotheses(const AnnotatorDescriptor& d) {
-  return d.kind != AnnotatorKind::kAnnotator && !d.outputs.empty();
-}
 
 bool HasBox(const kb::RegionRestriction& r) {
   return r.X_WO.has_value() && r.extent_m.minCoeff() > 0;
