@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -34,6 +36,26 @@ std::string Type(const cv::Mat& m) {
   return os.str();
 }
 
+// A PNG file's image, decoded only once its first 8 bytes are the PNG signature: cv::imread picks
+// its decoder by the content, so a corrupt file that looks like a DICOM (or JPEG 2000, TIFF, ...)
+// image reached that library's reader, and GDCM's aborts the process on some inputs (found by
+// png_fuzz; reproducer in tests/fuzz/known/png_dicom_abort). OpenCV tries its PNG decoder before
+// those, so a buffer with the PNG signature goes to libpng.
+Result<cv::Mat> ReadPng(const std::string& path) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return NotFound("image '" + path + "' cannot be opened");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
+  if (bytes.size() < sizeof(kSignature) ||
+      !std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin())) {
+    return DataLoss("'" + path + "' is not a PNG file (it does not begin with the PNG signature)");
+  }
+  cv::Mat image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  if (image.empty()) return DataLoss("'" + path + "' is not a readable image");
+  return image;
+}
+
 }  // namespace
 
 Result<Frame> LoadPngPair(const std::string& rgb_path, const std::string& depth_path,
@@ -42,14 +64,12 @@ Result<Frame> LoadPngPair(const std::string& rgb_path, const std::string& depth_
   if (!std::filesystem::exists(depth_path)) {
     return NotFound("depth image '" + depth_path + "' not found");
   }
-  const cv::Mat bgr = cv::imread(rgb_path, cv::IMREAD_UNCHANGED);
-  if (bgr.empty()) return DataLoss("'" + rgb_path + "' is not a readable image");
+  SHERLOCK_ASSIGN_OR_RETURN(const cv::Mat bgr, ReadPng(rgb_path));
   if (bgr.depth() != CV_8U || bgr.channels() != 3) {
     return InvalidArgument("'" + rgb_path + "' is " + Type(bgr) +
                            "; an rgb image must be 3-channel 8-bit");
   }
-  const cv::Mat depth = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
-  if (depth.empty()) return DataLoss("'" + depth_path + "' is not a readable image");
+  SHERLOCK_ASSIGN_OR_RETURN(const cv::Mat depth, ReadPng(depth_path));
   if (depth.depth() != CV_16U || depth.channels() != 1) {
     return InvalidArgument("'" + depth_path + "' is " + Type(depth) +
                            "; a depth image must be 1-channel 16-bit");

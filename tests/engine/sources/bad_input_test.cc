@@ -81,7 +81,25 @@ TEST(BadInput, PngOfTheWrongSizeOrType) {
                             "' is 1-channel 16-bit; an rgb image must be 3-channel 8-bit"));
   WriteText(dir / "junk.png", "not a png");
   EXPECT_EQ(LoadPngPair(dir / "junk.png", dir / "depth.png", k).status(),
-            DataLoss("'" + (dir / "junk.png") + "' is not a readable image"));
+            DataLoss("'" + (dir / "junk.png") +
+                     "' is not a PNG file (it does not begin with the PNG signature)"));
+  // The PNG signature, then garbage: libpng's error, not a crash.
+  WriteText(dir / "cut.png", std::string("\x89PNG\r\n\x1a\n", 8) + "IHDR garbage");
+  EXPECT_EQ(LoadPngPair(dir / "cut.png", dir / "depth.png", k).status(),
+            DataLoss("'" + (dir / "cut.png") + "' is not a readable image"));
+}
+
+// png_fuzz's finding: a file with "DICM" at byte 128, which OpenCV's content sniffing handed to
+// GDCM's DICOM reader, whose assertion aborted the process. It is refused by its first bytes.
+TEST(BadInput, AFileThatIsNoPngNeverReachesAnotherFormatsDecoder) {
+  const std::string path =
+      std::string(SHERLOCK_SOURCE_DIR) + "/tests/fuzz/known/png_dicom_abort.png";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "missing reproducer " << path;
+  TempDir dir("dicom-png");
+  WriteDepthPng(dir / "depth.png", 640, 480, 1000);
+  EXPECT_EQ(
+      LoadPngPair(path, dir / "depth.png", Intrinsics{}).status(),
+      DataLoss("'" + path + "' is not a PNG file (it does not begin with the PNG signature)"));
 }
 
 TEST(BadInput, UnknownLayout) {
