@@ -84,6 +84,18 @@ Status DescribeNewHypotheses(const Registry& registry, Executor& executor,
   return Status::Ok();
 }
 
+// What follows any run of the plan: the plan's regions searched (what is found there appended
+// to `run`'s hypotheses after the first `had`), then everything new since the loop's hypotheses
+// described by the continuous per-hypothesis annotators.
+Status SearchAndDescribe(const Registry& registry, Executor& executor, const kb::Plan& plan,
+                         const std::vector<const AnnotatorDescriptor*>& already_run,
+                         const std::string& name, size_t had, PlannedRun& run) {
+  SHERLOCK_ASSIGN_OR_RETURN(const size_t first, SearchRegions(registry, executor, plan, already_run,
+                                                              *run.cas, had, run.report));
+  return DescribeNewHypotheses(registry, executor, DescribersOfNewHypotheses(registry, plan, name),
+                               already_run, *run.cas, first, run.report);
+}
+
 }  // namespace
 
 Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, const kb::Plan& plan,
@@ -99,12 +111,8 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
   if ((!keep || keep->empty()) && !Complete(latest, already_run)) {
     SHERLOCK_ASSIGN_OR_RETURN(PlannedRun run, RunWhole(registry, executor, plan, latest, name));
     const size_t whole = run.cas->hypotheses().size();
-    SHERLOCK_ASSIGN_OR_RETURN(
-        const size_t first,
-        SearchRegions(registry, executor, plan, already_run, *run.cas, whole, run.report));
-    SHERLOCK_RETURN_IF_ERROR(DescribeNewHypotheses(registry, executor,
-                                                   DescribersOfNewHypotheses(registry, plan, name),
-                                                   already_run, *run.cas, first, run.report));
+    SHERLOCK_RETURN_IF_ERROR(
+        SearchAndDescribe(registry, executor, plan, already_run, name, whole, run));
     return run;
   }
   PlannedRun run;
@@ -142,12 +150,8 @@ Result<PlannedRun> RunPlanned(const Registry& registry, Executor& executor, cons
   }
   const size_t loop_hypotheses = run.cas->hypotheses().size();
   if (!experts.steps.empty()) run.report = executor.Run(*pipeline, *run.cas);
-  SHERLOCK_ASSIGN_OR_RETURN(
-      const size_t first,
-      SearchRegions(registry, executor, plan, already_run, *run.cas, loop_hypotheses, run.report));
-  SHERLOCK_RETURN_IF_ERROR(DescribeNewHypotheses(registry, executor,
-                                                 DescribersOfNewHypotheses(registry, plan, name),
-                                                 already_run, *run.cas, first, run.report));
+  SHERLOCK_RETURN_IF_ERROR(
+      SearchAndDescribe(registry, executor, plan, already_run, name, loop_hypotheses, run));
   run.annotators = plan.steps.size();
   return run;
 }
