@@ -6,6 +6,19 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Debug information as line tables (-g1), compressed (-gz): enough for backtraces, sanitizer
+# reports, perf, callgrind and valgrind, and a tenth of full -g on disk. With full -g the release,
+# ASan and TSan builds together filled a CI machine's disk (No space left on device while linking,
+# CI run after 623e120): one PCL-heavy object was 5.2 MB with -g and 0.46 MB with -g1 -gz, and every
+# test binary carries the static libraries' share. SHERLOCK_FULL_DEBUG_INFO=ON brings variables and
+# types back for a gdb session.
+option(SHERLOCK_FULL_DEBUG_INFO "Full debug information instead of line tables" OFF)
+if(NOT SHERLOCK_FULL_DEBUG_INFO)
+  add_compile_options(-g1)  # after the build type's -g on the command line, so it wins
+endif()
+add_compile_options(-gz)
+add_link_options(-gz)
+
 if(SHERLOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # Under ASan, Eigen stops trusting malloc's 16-byte alignment and frees through its own
