@@ -124,17 +124,28 @@ int RunStatusCommand(std::optional<uint32_t> domain, bool json, std::ostream& ou
   }
   const client::Health& s = h.value();
   if (json) {
-    nlohmann::json j{
-        {"loop_rate_hz", s.loop_rate_hz},           {"target_rate_hz", s.target_rate_hz},
-        {"frames_skipped", s.frames_skipped},       {"queue_depth", s.queue_depth},
-        {"source_state", s.source_state},           {"latest_frame_age_s", s.latest_frame_age_s},
-        {"frames_incomplete", s.frames_incomplete}, {"disabled_annotators", s.disabled_annotators}};
+    nlohmann::json j{{"loop_rate_hz", s.loop_rate_hz},
+                     {"target_rate_hz", s.target_rate_hz},
+                     {"frames_skipped", s.frames_skipped},
+                     {"queue_depth", s.queue_depth},
+                     {"source_state", s.source_state},
+                     {"latest_frame_age_s", s.latest_frame_age_s},
+                     {"frames_incomplete", s.frames_incomplete},
+                     {"disabled_annotators", s.disabled_annotators},
+                     {"queries_yield_to_loop", s.queries_yield_to_loop},
+                     {"loop_share_engagements", s.loop_share_engagements}};
     for (const auto& [name, ms] : s.annotator_median_ms) j["annotator_median_ms"][name] = ms;
     out << j.dump(2) << "\n";
     return kExitAnswered;
   }
   out << "loop: " << Fixed(s.loop_rate_hz, 1) << " Hz of " << Fixed(s.target_rate_hz, 1) << " Hz, "
       << s.frames_skipped << " periods skipped\n";
+  if (s.queries_yield_to_loop) {
+    out << "queries: yielding to the loop (a flood made it late; idle-priority workers only)\n";
+  }
+  if (s.loop_share_engagements > 0) {
+    out << "queries yielded to the loop " << s.loop_share_engagements << " times since start-up\n";
+  }
   if (s.frames_incomplete > 0 || !s.disabled_annotators.empty()) {
     out << "incomplete: " << s.frames_incomplete
         << " frames kept from the belief state (hypotheses cut short)";

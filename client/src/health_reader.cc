@@ -24,6 +24,8 @@ Expected<Health> Client::ReadHealth(std::chrono::milliseconds timeout) {
         for (uint32_t i = 0; i < s.disabled_annotators._length; ++i) {
           h.disabled_annotators.emplace_back(s.disabled_annotators._buffer[i]);
         }
+        h.queries_yield_to_loop = s.queries_yield_to_loop;
+        h.loop_share_engagements = s.loop_share_engagements;
         return h;
       });
 }

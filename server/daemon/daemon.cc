@@ -316,6 +316,10 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonConfig& config) {
                               r.median_ms = l.median_ms;
                               r.frames_incomplete = l.frames_incomplete;
                               r.disabled_annotators = l.disabled_annotators;
+                              if (raw->loop_share) {
+                                r.queries_yield_to_loop = raw->loop_share->yielding();
+                                r.loop_share_engagements = raw->loop_share->engagements();
+                              }
                               return r;
                             }));
   SHERLOCK_ASSIGN_OR_RETURN(

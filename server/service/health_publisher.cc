@@ -56,6 +56,8 @@ struct HealthPublisher::Impl {
         static_cast<uint32_t>(n_disabled);
     s.disabled_annotators._buffer = disabled.get();
     s.disabled_annotators._release = false;
+    s.queries_yield_to_loop = r.queries_yield_to_loop;
+    s.loop_share_engagements = static_cast<uint32_t>(r.loop_share_engagements);
     dds_write(writer.get(), &s);
   }
 

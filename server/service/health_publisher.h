@@ -21,6 +21,8 @@ struct HealthReport {
   std::map<std::string, double> median_ms;       // per annotator
   uint64_t frames_incomplete = 0;                // kept from the belief state: hypotheses cut short
   std::vector<std::string> disabled_annotators;  // overran their budget; waiting for a retry
+  bool queries_yield_to_loop = false;            // LoopShare: the loop is late under a flood
+  uint64_t loop_share_engagements = 0;           // times the workers began to yield
 };
 
 /// Publishes a HealthReport on the Status topic (transient-local: a late `sherlock status` sees

@@ -154,9 +154,13 @@ double PrintHealth(sherlock::client::Client& c, const char* when) {
     std::printf("  loop rate %s: unknown (%s)\n", when, h.error().message.c_str());
     return 0;
   }
-  std::printf("  loop rate %s (Status): %.2f Hz of %.1f Hz, %llu periods skipped so far\n", when,
-              h.value().loop_rate_hz, h.value().target_rate_hz,
-              static_cast<unsigned long long>(h.value().frames_skipped));
+  std::printf(
+      "  loop rate %s (Status): %.2f Hz of %.1f Hz, %llu periods skipped so far; queries %s "
+      "to the loop, %llu times so far\n",
+      when, h.value().loop_rate_hz, h.value().target_rate_hz,
+      static_cast<unsigned long long>(h.value().frames_skipped),
+      h.value().queries_yield_to_loop ? "yielding" : "not yielding",
+      static_cast<unsigned long long>(h.value().loop_share_engagements));
   return h.value().loop_rate_hz;
 }
 

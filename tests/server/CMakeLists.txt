@@ -2,6 +2,9 @@ sherlock_test(query_service_test SOURCES query_service_test.cc
               LIBS sherlock::service sherlock::client Threads::Threads)
 sherlock_test(world_publisher_test SOURCES world_publisher_test.cc
               LIBS sherlock::service sherlock::client Threads::Threads)
+# The Status topic from the daemon's report to the client's Health (issue 8).
+sherlock_test(health_publisher_test SOURCES health_publisher_test.cc
+              LIBS sherlock::service sherlock::client Threads::Threads)
 # The daemon's cache of planned pipelines (issue 8); its source is compiled in, so that the test
 # links the planner but not the daemon.
 sherlock_test(plan_cache_test

@@ -69,6 +69,12 @@ struct Health {
   /// overran its budget), and the annotators disabled for overrunning, waiting for a retry.
   std::uint64_t frames_incomplete = 0;
   std::vector<std::string> disabled_annotators;
+  /// Whether queries are answered on the daemon's idle-priority workers only, so that the
+  /// continuous loop keeps its rate under a flood of queries (README, "Service policies"), and
+  /// how many times that began since the daemon started. A daemon older than this field sends
+  /// false and 0.
+  bool queries_yield_to_loop = false;
+  std::uint64_t loop_share_engagements = 0;
 };
 
 struct ClientOptions {
