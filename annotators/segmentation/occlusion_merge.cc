@@ -66,6 +66,9 @@ bool SplitByOccluder(const OrganizedCloud& cloud, const ClusterPart& left,
 }
 
 constexpr float kChromaAgreement = 0.035f;  // normalised r, g distance of one object's parts
+// Of a fragment below a quarter of the fragment size and the part it joins (there was no limit:
+// grey and red differ by 0.3, magenta and white by 0.15).
+constexpr float kTinyChromaAgreement = 0.1f;
 
 Eigen::Vector2f Chroma(const Eigen::Vector3f& rgb) {
   const float sum = std::max(1.f, rgb.sum());
@@ -117,6 +120,26 @@ constexpr float kStackTolerance_m = 0.008f;
 bool StandsOn(const ClusterPart& upper, const ClusterPart& lower) {
   return upper.bottom_height_m >= lower.top_height_m - kStackTolerance_m &&
          (upper.footprint_uv_m - lower.footprint_uv_m).norm() < lower.footprint_radius_m;
+}
+
+// RMS radius about their joint centre of the footprints of `a` and `b` taken together, from each
+// one's radius and offset (the parallel-axis rule).
+float JointRadius(const ClusterPart& a, const ClusterPart& b) {
+  const float na = static_cast<float>(a.pixels.size()), nb = static_cast<float>(b.pixels.size());
+  const float wa = na / std::max(1.f, na + nb), wb = 1.f - wa;
+  const float d2 = (a.footprint_uv_m - b.footprint_uv_m).squaredNorm();
+  return std::sqrt(wa * a.footprint_radius_m * a.footprint_radius_m +
+                   wb * b.footprint_radius_m * b.footprint_radius_m + wa * wb * d2);
+}
+
+// A fragment cut off at a crease is a piece of the part it joins only when it lies within that
+// part's footprint or at its edge: a mug's inside widens its footprint (RMS radius) by millimetres;
+// a shelf's product separator, a thin plate running past a product from the floor's front edge to
+// its back, widened a tea box's by 1.2 cm.
+constexpr float kMaxFragmentGrowth_m = 0.01f;
+
+bool WithinFootprint(const ClusterPart& fragment, const ClusterPart& host) {
+  return JointRadius(fragment, host) <= host.footprint_radius_m + kMaxFragmentGrowth_m;
 }
 
 // The image columns a part spans, over all its rows.
@@ -288,7 +311,9 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     const ClusterPart& a = parts[pair.first];
     const ClusterPart& b = parts[pair.second];
     if (a.support != b.support) continue;
-    const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points;
+    const bool a_smaller = a.pixels.size() < b.pixels.size();
+    const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points &&
+                          (a_smaller ? WithinFootprint(a, b) : WithinFootprint(b, a));
     const bool same_colour = (Chroma(a.mean_rgb) - Chroma(b.mean_rgb)).norm() < kChromaAgreement;
     if (fragment || (same_colour && !StandsOn(a, b) && !StandsOn(b, a))) {
       groups.Join(pair.first, pair.second);
@@ -400,11 +425,13 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       const float overlap = std::min(big.top_height_m, fragment.top_height_m) -
                             std::max(big.bottom_height_m, fragment.bottom_height_m);
       if (overlap < 0.5f * (fragment.top_height_m - fragment.bottom_height_m)) continue;
-      // A different colour is a different small object (a cup beside a plate), unless tiny.
+      // A different colour is a different small object (a cup beside a plate); a tiny fragment,
+      // whose mean colour its edge pixels blur, may differ more, but not as far as a shelf's grey
+      // separator from the red can beside it, or a magenta tea box from the white back panel it
+      // stands against.
+      const float chroma = (Chroma(big.mean_rgb) - Chroma(fragment.mean_rgb)).norm();
       const bool tiny = 4 * fragment.pixels.size() < fragment_points;
-      if (!tiny && (Chroma(big.mean_rgb) - Chroma(fragment.mean_rgb)).norm() > kChromaAgreement) {
-        continue;
-      }
+      if (chroma > (tiny ? kTinyChromaAgreement : kChromaAgreement)) continue;
       const float distance = (big.footprint_uv_m - fragment.footprint_uv_m).norm();
       if (distance < 2.f * big.footprint_radius_m + kReach_m && distance < best_distance) {
         best = static_cast<int>(p);

@@ -40,9 +40,10 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 /// Joins parts that touch along a concave crease (depth-continuous neighbours with different
 /// parts) when they are one object cut by its own concavity — the inside of a bowl or mug against
 /// its outside: their chromaticities agree, or one of them is a fragment smaller than
-/// `fragment_points` sharing a long boundary. Stacked boxes of different print stay apart, and so
-/// does a part standing on another of its colour (a white bowl on a white plate). A joined part
-/// takes the union's footprint (centre and RMS radius) and height range.
+/// `fragment_points` sharing a long boundary that widens the other's footprint (RMS radius) by at
+/// most 1 cm (a shelf's separator running past a can does not). Stacked boxes of different print
+/// stay apart, and so does a part standing on another of its colour (a white bowl on a white
+/// plate). A joined part takes the union's footprint (centre and RMS radius) and height range.
 /// `part_of_pixel` gives each pixel's index into `parts` (-1 for none) and is kept up to date.
 void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
                           size_t fragment_points, std::vector<int32_t>& part_of_pixel,
@@ -60,9 +61,10 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
 /// Joins each fragment smaller than `fragment_points`, smallest first, to the nearest larger part
 /// on its support
 /// whose footprint centre is within twice that part's RMS radius plus 5 cm and whose height range
-/// covers most of the fragment's, and, unless the fragment is below a quarter of
-/// `fragment_points`, whose chromaticity agrees: a mug's handle, cut off by the depth jump through
-/// it, but not a cup beside a plate.
+/// covers most of the fragment's, and whose chromaticity agrees: a mug's handle, cut off by the
+/// depth jump through it, but not a cup beside a plate. A fragment below a quarter of
+/// `fragment_points` may differ more in chromaticity, but not as far as a shelf's grey separator
+/// from the red can beside it.
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
                            std::vector<ClusterPart>& parts);
 
