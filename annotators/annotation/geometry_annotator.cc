@@ -2,12 +2,53 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "annotators/common/support_of.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
 
 namespace sherlock {
+namespace {
+
+// Support samples around a hypothesis below which its level is the fitted plane's instead.
+constexpr size_t kMinLevelSamples = 20;
+// A support sample counts for the level when its normal is within about 25 degrees of up: the
+// front face of a shelf floor lies within the inlier distance of its top but is not where
+// anything stands.
+constexpr float kMinLevelNormalCos = 0.9f;
+
+}  // namespace
+
+float GeometryAnnotator::SupportLevel(const SupportPlane& plane, const OrganizedCloud& cloud,
+                                      const NormalMap& normals, const Roi& roi,
+                                      const Eigen::Vector3f& up_C, const Eigen::Vector3f& near_C) {
+  const int margin = std::max(10, std::max(roi.width, roi.height) / 2);
+  const int x0 = std::max(0, roi.x - margin),
+            x1 = std::min(cloud.width, roi.x + roi.width + margin);
+  const int y0 = std::max(0, roi.y - margin);
+  const int y1 = std::min(cloud.height, roi.y + roi.height + margin);
+  std::vector<float> levels;
+  const std::vector<int32_t>& inliers = plane.inlier_pixels;
+  for (int y = y0; y < y1 && x0 < x1; ++y) {
+    const int32_t first = y * cloud.width + x0, last = y * cloud.width + x1;
+    for (auto it = std::lower_bound(inliers.begin(), inliers.end(), first);
+         it != inliers.end() && *it < last; ++it) {
+      const Eigen::Vector3f& p = cloud.points_C[*it];
+      const Eigen::Vector3f& n = normals.normals_C[*it];
+      if (!OrganizedCloud::Valid(p) || !(n.dot(up_C) > kMinLevelNormalCos)) continue;
+      levels.push_back(up_C.dot(p));
+    }
+  }
+  if (levels.size() >= kMinLevelSamples) {
+    const auto middle = levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2);
+    std::nth_element(levels.begin(), middle, levels.end());
+    return *middle;
+  }
+  // The fitted plane where a line along up through `near_C` meets it.
+  const float along = plane.normal_C.dot(up_C);
+  return up_C.dot(near_C) - plane.HeightOf(near_C) / along;
+}
 
 std::string GeometryAnnotator::SizeOf(double largest_extent_m) {
   if (largest_extent_m < kSmallBelow_m) return "small";
@@ -21,7 +62,7 @@ const AnnotatorDescriptor& GeometryAnnotator::Descriptor() {
       .doc = "oriented bounding box on the support, pose, volume and size class per hypothesis",
       .kind = AnnotatorKind::kAnnotator,
       .per_hypothesis = true,
-      .input_views = {kCloudView, kPlanesView},
+      .input_views = {kCloudView, kNormalsView, kPlanesView},
       .input_annotations = {"Cluster"},
       .outputs = {{"Geometry", false, {}},
                   {"Pose", false, {}},
@@ -36,15 +77,26 @@ GeometryAnnotator::GeometryAnnotator(const ParameterMap& /*params*/) {}
 
 Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
   const auto cloud = cas.View<OrganizedCloud>(kCloudView);
+  const auto normals = cas.View<NormalMap>(kNormalsView);
   const auto planes = cas.View<SupportPlanes>(kPlanesView);
-  if (cloud == nullptr || planes == nullptr) {
-    return FailedPrecondition("Geometry: needs the cloud and planes views");
+  if (cloud == nullptr || normals == nullptr || planes == nullptr) {
+    return FailedPrecondition("Geometry: needs the cloud, normals and planes views");
   }
   const std::optional<Eigen::Isometry3d>& X_WC = cas.frame().X_WC;
   for (Hypothesis& hyp : cas.hypotheses()) {
     if (context.ShouldStop()) return Cancelled("Geometry: told to stop");
     const SupportPlane* plane = SupportOf(hyp, *planes);
     if (plane == nullptr) continue;
+    // Heights along the world's up when the camera pose gives it, else along the support's
+    // normal. A support seen as a strip (a shelf floor under its products) is fitted a degree or
+    // two off level, which alone put the top of a can 30 cm behind the strip's centroid 12 mm low.
+    const Eigen::Vector3f z_C = planes->up_from_pose ? planes->up_C : plane->normal_C;
+    const Eigen::Vector3f u_C = (plane->axis_u_C - plane->axis_u_C.dot(z_C) * z_C).normalized();
+    const Eigen::Vector3f v_C = z_C.cross(u_C);
+    const Cluster* cluster = hyp.Get<Cluster>();
+    const Eigen::Vector3f near_C =
+        cluster != nullptr ? cluster->centroid_C.cast<float>() : plane->centroid_C;
+    const float level = SupportLevel(*plane, *cloud, *normals, hyp.roi(), z_C, near_C);
     std::vector<cv::Point2f> uv;
     uv.reserve(hyp.pixels().size());
     float top = 0.f;
@@ -53,22 +105,20 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
     for (size_t k = 0; k < hyp.pixels().size(); ++k) {
       const Eigen::Vector3f& p = cloud->points_C[hyp.pixels()[k]];
       if (!OrganizedCloud::Valid(p)) continue;
-      top = std::max(top, plane->HeightOf(p));
+      top = std::max(top, z_C.dot(p) - level);
       if (k % stride != 0) continue;
-      const Eigen::Vector2f q = plane->PlaneCoordinates(p);
-      uv.emplace_back(q.x(), q.y());
+      const Eigen::Vector3f d = p - plane->centroid_C;
+      uv.emplace_back(u_C.dot(d), v_C.dot(d));
     }
     // Nothing of it above the support (a drawer's handle, below the counter top): it does not
     // stand there, and a box on the support would put it where it is not.
     if (uv.size() < 3 || top <= 0.f) continue;
     const cv::RotatedRect rect = cv::minAreaRect(uv);
     const float angle = static_cast<float>(rect.angle * M_PI / 180.0);
-    const Eigen::Vector3f x_C =
-        std::cos(angle) * plane->axis_u_C + std::sin(angle) * plane->axis_v_C;
-    const Eigen::Vector3f z_C = plane->normal_C;
+    const Eigen::Vector3f x_C = std::cos(angle) * u_C + std::sin(angle) * v_C;
     const Eigen::Vector3f y_C = z_C.cross(x_C);
-    const Eigen::Vector3f base_C =
-        plane->centroid_C + rect.center.x * plane->axis_u_C + rect.center.y * plane->axis_v_C;
+    Eigen::Vector3f base_C = plane->centroid_C + rect.center.x * u_C + rect.center.y * v_C;
+    base_C += (level - z_C.dot(base_C)) * z_C;
     Geometry geometry;
     geometry.source = "Geometry";
     geometry.center_C = (base_C + 0.5f * top * z_C).cast<double>();

@@ -1,11 +1,15 @@
 // Unit tests of the per-hypothesis annotators' pure parts: colour words, shape fits, size words,
-// semantic-map parsing.
+// semantic-map parsing; and the geometry's heights on a support fitted off level, alone and on
+// the synthetic shelf scene.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
+#include <map>
+#include <memory>
 #include <random>
 #include <utility>
 #include <vector>
@@ -13,7 +17,14 @@
 #include "annotators/annotation/color_annotator.h"
 #include "annotators/annotation/geometry_annotator.h"
 #include "annotators/annotation/shape_annotator.h"
+#include "annotators/evaluation/synthetic_evaluation.h"
+#include "annotators/register.h"
+#include "engine/cas/annotations.h"
+#include "engine/cas/cas.h"
+#include "engine/cas/views.h"
 #include "engine/map/semantic_map.h"
+#include "engine/pipeline/pipeline_spec.h"
+#include "engine/scene/builtin_scenes.h"
 
 namespace sherlock {
 namespace {
@@ -132,6 +143,116 @@ TEST(GeometryAnnotator, SizeWordsFollowTheDocumentedThresholds) {
   EXPECT_EQ(GeometryAnnotator::SizeOf(0.12), "medium");
   EXPECT_EQ(GeometryAnnotator::SizeOf(0.25), "medium");
   EXPECT_EQ(GeometryAnnotator::SizeOf(0.26), "big");
+}
+
+// A shelf floor is seen as a strip under its products, and the plane fitted to it came out 2.3
+// degrees off level (the shelf scene's third floor: normal (0.001, -0.040, 0.999) in the world).
+// Measured from that plane, a can standing 30 cm behind the strip's centroid lost 12 mm of its
+// height (0.12 m cans measured 0.112, "small"). With the pose's up and the support's level
+// around the can, the height is the can's.
+TEST(GeometryAnnotator, HeightIsFromTheSupportUnderTheObjectWhenItsPlaneIsFittedOffLevel) {
+  constexpr int kWidth = 120, kHeight = 100;
+  constexpr float kCanHeight_m = 0.13f, kRadius_m = 0.033f, kCanZ_m = 1.3f;
+  const Eigen::Vector3f up_C(0.f, -1.f, 0.f);  // camera y points down
+  auto frame = std::make_shared<Frame>();
+  Cas cas(frame);
+  auto cloud = std::make_shared<OrganizedCloud>();
+  auto normals = std::make_shared<NormalMap>();
+  cloud->width = normals->width = kWidth;
+  cloud->height = normals->height = kHeight;
+  cloud->points_C.resize(kWidth * kHeight);
+  normals->normals_C.resize(kWidth * kHeight);
+  // The can's front half (columns 54..65, rows 30..69) on a level floor (y = 0) that runs from
+  // 1.0 m (the bottom row) to 1.4 m (the top row) away.
+  std::vector<int32_t> can, floor;
+  Eigen::Vector3f centroid_C = Eigen::Vector3f::Zero();
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const int32_t i = y * kWidth + x;
+      if (x >= 54 && x <= 65 && y >= 30 && y <= 69) {
+        const float t = (static_cast<float>(x - 54) / 11.f - 0.5f) * 2.f * 1.05f;  // +-60 deg
+        cloud->points_C[i] = {kRadius_m * std::sin(t), -kCanHeight_m * (69 - y) / 39.f,
+                              kCanZ_m - kRadius_m * std::cos(t)};
+        normals->normals_C[i] = {std::sin(t), 0.f, -std::cos(t)};
+        centroid_C += cloud->points_C[i];
+        can.push_back(i);
+      } else {
+        cloud->points_C[i] = {0.005f * (x - 60), 0.f, 1.0f + 0.004f * (kHeight - 1 - y)};
+        normals->normals_C[i] = up_C;
+        floor.push_back(i);
+      }
+    }
+  }
+  auto planes = std::make_shared<SupportPlanes>();
+  planes->up_C = up_C;
+  planes->up_from_pose = true;
+  SupportPlane plane;
+  const float tilt = 0.04f;  // radians; the fitted plane rises towards the back
+  plane.normal_C = Eigen::Vector3f(0.f, -std::cos(tilt), -std::sin(tilt));
+  plane.centroid_C = Eigen::Vector3f(0.f, 0.f, 1.0f);  // where most of the strip is seen
+  plane.offset_m = -plane.normal_C.dot(plane.centroid_C);
+  plane.axis_u_C = Eigen::Vector3f::UnitX();
+  plane.axis_v_C = plane.normal_C.cross(plane.axis_u_C);
+  plane.inlier_pixels = floor;
+  planes->planes.push_back(plane);
+  cas.SetView<OrganizedCloud>(kCloudView, cloud);
+  cas.SetView<NormalMap>(kNormalsView, normals);
+  cas.SetView<SupportPlanes>(kPlanesView, planes);
+  Hypothesis& hyp = cas.AddHypothesis(can);
+  Cluster cluster;
+  cluster.centroid_C = (centroid_C / static_cast<float>(can.size())).cast<double>();
+  cluster.support_index = 0;
+  hyp.Add(std::move(cluster));
+
+  GeometryAnnotator geometry{ParameterMap()};
+  ASSERT_TRUE(geometry.Process(cas, RunContext{}).ok());
+  const Geometry* box = cas.hypotheses().front().Get<Geometry>();
+  ASSERT_NE(box, nullptr);
+  EXPECT_NEAR(box->extent_m.z(), kCanHeight_m, 0.001);  // 0.119 from the tilted plane
+  EXPECT_EQ(cas.hypotheses().front().Get<SemanticSize>()->size, "medium");  // "small" from it
+  // The box stands on the floor: its centre is half the can's height above it.
+  EXPECT_NEAR(up_C.cast<double>().dot(box->center_C), kCanHeight_m / 2, 0.001);
+}
+
+// The same on the shelf scene, with the continuous pipeline (tuning seeds): the cans (12 cm) and
+// tea boxes (8 cm) of the third floor, whose tops are in view, measured 0.112-0.118 m and
+// 0.071-0.073 m from the floor's fitted plane; from the floor around them, within 3 mm.
+TEST(GeometryAnnotator, ShelfProductsAreAsTallAsTheyAreOnTheirFittedOffLevelFloor) {
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  auto scene = LoadBuiltinScene("supermarket-shelf");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  std::map<uint16_t, const SceneObject*> by_label;
+  for (const SceneObject& o : scene->objects) by_label[o.label] = &o;
+  int measured = 0;
+  auto inspect = [&](const std::string&, uint64_t seed, const Cas& cas) {
+    const LabelImage& labels = cas.frame().ground_truth->labels;
+    for (const Hypothesis& hyp : cas.hypotheses()) {
+      std::map<uint16_t, int> count;
+      for (int32_t i : hyp.pixels()) ++count[labels.data()[i]];
+      const auto most = std::max_element(count.begin(), count.end(),
+                                         [](auto& a, auto& b) { return a.second < b.second; });
+      const auto object = by_label.find(most->first);
+      if (object == by_label.end() || 2 * most->second < static_cast<int>(hyp.pixels().size())) {
+        continue;
+      }
+      const std::string& id = object->second->id;
+      if (id.rfind("can#", 0) != 0 && id.rfind("tea#", 0) != 0) continue;
+      const Geometry* box = hyp.Get<Geometry>();
+      ASSERT_NE(box, nullptr) << id << " seed " << seed;
+      EXPECT_NEAR(box->extent_m.z(), object->second->extent_m.z(), 0.003) << id << " seed " << seed;
+      ++measured;
+    }
+  };
+  Executor executor;
+  const std::vector<uint64_t> seeds(std::begin(kSyntheticTuningSeeds),
+                                    std::end(kSyntheticTuningSeeds));
+  ASSERT_TRUE(
+      EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, seeds, {}, inspect).ok());
+  EXPECT_GE(measured, 24);  // 8 cans and 3 tea boxes in view on each seed, most found
 }
 
 TEST(SemanticMap, ParsesRegionsAndNamesWhatIsWrong) {
