@@ -142,6 +142,21 @@ bool WithinFootprint(const ClusterPart& fragment, const ClusterPart& host) {
   return JointRadius(fragment, host) <= host.footprint_radius_m + kMaxFragmentGrowth_m;
 }
 
+// `upper` crowns `lower`: it begins where `lower` ends, is narrower and its footprint is centred
+// over `lower`'s: a bottle's neck and cap above its shoulder, cut from the body by the depth jump
+// at the shoulder.
+constexpr float kCrownWidth = 0.6f;  // of the RMS radii: a cap 0.5 of its bottle's
+// A crown rises this much at least: a neck with its cap 6-7 cm, not a sliver of noisy pixels along
+// a box's top edge (3 mm, which made a tea box 5 mm too tall).
+constexpr float kMinCrownHeight_m = 0.015f;
+
+bool Crowns(const ClusterPart& upper, const ClusterPart& lower) {
+  return std::abs(upper.bottom_height_m - lower.top_height_m) <= kStackTolerance_m &&
+         upper.top_height_m - upper.bottom_height_m >= kMinCrownHeight_m &&
+         upper.footprint_radius_m < kCrownWidth * lower.footprint_radius_m &&
+         (upper.footprint_uv_m - lower.footprint_uv_m).norm() < lower.footprint_radius_m;
+}
+
 // The image columns a part spans, over all its rows.
 std::pair<int, int> ColumnSpan(const ClusterPart& part) {
   int lo = std::numeric_limits<int>::max(), hi = -1;
@@ -424,14 +439,15 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       }
       const float overlap = std::min(big.top_height_m, fragment.top_height_m) -
                             std::max(big.bottom_height_m, fragment.bottom_height_m);
-      if (overlap < 0.5f * (fragment.top_height_m - fragment.bottom_height_m)) continue;
+      const bool crown = Crowns(fragment, big);
+      if (overlap < 0.5f * (fragment.top_height_m - fragment.bottom_height_m) && !crown) continue;
       // A different colour is a different small object (a cup beside a plate); a tiny fragment,
       // whose mean colour its edge pixels blur, may differ more, but not as far as a shelf's grey
       // separator from the red can beside it, or a magenta tea box from the white back panel it
       // stands against.
       const float chroma = (Chroma(big.mean_rgb) - Chroma(fragment.mean_rgb)).norm();
       const bool tiny = 4 * fragment.pixels.size() < fragment_points;
-      if (chroma > (tiny ? kTinyChromaAgreement : kChromaAgreement)) continue;
+      if (!crown && chroma > (tiny ? kTinyChromaAgreement : kChromaAgreement)) continue;
       const float distance = (big.footprint_uv_m - fragment.footprint_uv_m).norm();
       if (distance < 2.f * big.footprint_radius_m + kReach_m && distance < best_distance) {
         best = static_cast<int>(p);

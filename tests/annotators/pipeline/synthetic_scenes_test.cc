@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <iterator>
+#include <map>
 #include <set>
 
 #include "annotators/evaluation/synthetic_evaluation.h"
@@ -146,6 +147,59 @@ TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
     EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
   }
   EXPECT_EQ(teas, 9) << "the three front tea boxes on each of the three seeds";
+}
+
+// A bottle's neck and cap stand on its shoulder, cut from its body by the depth jump there: a piece
+// of the bottle whatever the cap's colour. Left out, the chemistry lab's blue-capped bottle's
+// hypothesis held 75% of it on seed 102 (the neck and cap were dropped), and the red-capped one's
+// cap was an extra hypothesis on seeds 104, 106 and 110. Tuning seeds only.
+TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
+  auto pipeline = ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  std::map<std::string, std::map<uint16_t, std::string>> bottles;  // scene -> label -> id
+  for (const std::string name : {"chemistry-lab", "supermarket-shelf"}) {
+    auto scene = LoadBuiltinScene(name);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    for (const SceneObject& o : scene->objects) {
+      if (o.kind == ObjectKind::kBottle && o.id.find('/') == std::string::npos) {
+        bottles[name][o.label] = o.id;  // the front bottle of each shelf facing
+      }
+    }
+  }
+  int lab_bottles = 0, detergents = 0, whole_detergents = 0;
+  auto inspect = [&](const std::string& name, uint64_t seed, const Cas& cas) {
+    const LabelImage& labels = cas.frame().ground_truth->labels;
+    for (const auto& [label, id] : bottles[name]) {
+      size_t visible = 0;
+      for (size_t i = 0; i < labels.size(); ++i) visible += labels.data()[i] == label ? 1 : 0;
+      if (visible < 500) continue;
+      size_t best = 0;
+      for (const Hypothesis& hyp : cas.hypotheses()) {
+        size_t held = 0;
+        for (int32_t i : hyp.pixels()) held += labels.data()[i] == label ? 1 : 0;
+        best = std::max(best, held);
+      }
+      const double share = static_cast<double>(best) / static_cast<double>(visible);
+      if (name == "chemistry-lab") {
+        ++lab_bottles;
+        EXPECT_GE(share, 0.9) << "seed " << seed << ": " << id << "'s hypothesis holds " << best
+                              << " of its " << visible << " px";
+      } else {
+        ++detergents;
+        whole_detergents += share >= 0.9 ? 1 : 0;
+      }
+    }
+  };
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"chemistry-lab", "supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
+      VisibilityRule{}, inspect);
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_EQ(lab_bottles, 6);
+  EXPECT_EQ(detergents, 21);
+  // 17 before; those left out lose pixels of their necks to the shelf floor above them.
+  EXPECT_GE(whole_detergents, 18);
 }
 
 // The built-in breakfast scene with its own semantic map (config/maps/breakfast.yaml): every
