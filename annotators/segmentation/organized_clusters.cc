@@ -12,8 +12,12 @@
 namespace sherlock {
 namespace {
 
-constexpr float kSameSurfaceCos = 0.8f;  // normals within ~37 degrees: one wall or panel
-constexpr float kLevelCos = 0.7f;        // a normal this close to up is a level surface
+constexpr float kSameSurfaceCos = 0.8f;   // normals within ~37 degrees: one wall or panel
+constexpr float kLevelCos = 0.7f;         // a normal this close to up is a level surface
+constexpr float kRowTopMargin_m = 0.01f;  // products of a row behind one rise no higher than it
+// A part shows a level top when this share of its pixels face up within kTopBand_m of its top.
+constexpr float kTopBand_m = 0.02f;
+constexpr double kMinTopShare = 0.05;
 
 // The convex hull of a support rasterised in its plane coordinates, for a cheap inside test.
 class HullRaster {
@@ -318,7 +322,29 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (nrm[j].z() != nrm[j].z()) return true;
     return std::abs(nrm[j].dot(up)) < kLevelCos && !(nrm[i].dot(nrm[j]) < kSameSurfaceCos);
   };
+  // Beyond what is seen of the support, surface no higher than the top of a part that shows a level
+  // top is more of a row of products (the side faces of the boxes behind a shelf's front box, in
+  // one plane with its own), not a panel: a panel shows no level top of its own. The front cereal
+  // box of a row of three, whose floor is seen only in front of it, counted as furniture (22% of
+  // its outline ran on into its row's side faces).
+  auto row_behind = [&](const ClusterPart& part, bool has_top, int32_t j) {
+    if (!has_top || support[j] >= 0) return false;
+    const float height = planes->planes[part.support].HeightOf(pts[j]);
+    return height >= lo && height <= part.top_height_m + kRowTopMargin_m;
+  };
+  // Whether the part shows a level top: pixels facing up within kTopBand_m of its highest point.
+  auto HasTop = [&](const ClusterPart& part) {
+    const SupportPlane& plane = planes->planes[part.support];
+    size_t level = 0;
+    for (int32_t i : part.pixels) {
+      if (nrm[i].dot(up) > kLevelCos && plane.HeightOf(pts[i]) > part.top_height_m - kTopBand_m) {
+        ++level;
+      }
+    }
+    return static_cast<double>(level) >= kMinTopShare * static_cast<double>(part.pixels.size());
+  };
   auto ContinuesBeyondSupport = [&](const ClusterPart& part) {
+    const bool has_top = HasTop(part);
     size_t links = 0, foreign = 0;
     for (int32_t i : part.pixels) {
       const int x = i % w, y = i / w;
@@ -328,7 +354,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
         if (j < 0 || in_part(j)) continue;
         ++links;
         if (!OrganizedCloud::Valid(pts[j]) || inlier_of[j] >= 0 || support[j] == part.support ||
-            !continuous(i, j, 1.f) || !wall_continues(i, j)) {
+            !continuous(i, j, 1.f) || !wall_continues(i, j) || row_behind(part, has_top, j)) {
           continue;
         }
         ++foreign;

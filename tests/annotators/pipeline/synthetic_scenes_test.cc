@@ -202,6 +202,30 @@ TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
   EXPECT_GE(whole_detergents, 18);
 }
 
+// The cereal boxes on the shelf's second floor stand in rows pushed to the back: the floor is seen
+// only in front of a row, and the front box's side face runs on, in one plane, into the side faces
+// of the boxes behind it, beyond what is seen of the floor. That is more of the row, not a panel
+// (a panel shows no level top of its own): cereal#4, the front box of a row of three, counted as
+// furniture on seed 102 (and 103 before the separators were kept apart). Tuning seeds only.
+TEST(SyntheticScenes, TheFrontBoxOfADeepShelfRowIsNoFurniture) {
+  auto pipeline = ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  ASSERT_TRUE(report.ok()) << report.status();
+  int boxes = 0;
+  for (const SyntheticObjectResult& o : report->objects) {
+    if (o.id.rfind("cereal#", 0) != 0) continue;
+    ++boxes;
+    EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
+  }
+  EXPECT_EQ(boxes, 15) << "the five front cereal boxes on each of the three seeds";
+  // Nor are the shelf's side panels or the room's walls, which show no level top, objects.
+  EXPECT_GE(report->precision(), 0.98);
+}
+
 // The built-in breakfast scene with its own semantic map (config/maps/breakfast.yaml): every
 // hypothesis of an object standing on the counter is on the counter top.
 TEST(SyntheticScenes, BreakfastObjectsAreOnTheCounterTop) {
