@@ -43,9 +43,9 @@ namespace {
 // shelf's separators are no longer joined to the products beside them as fragments (nor tea#2 to
 // its separator): recall 0.927 -> 0.958, precision 0.908 -> 0.911, shape 0.80 -> 0.946; size 0.764
 // -> 0.707, as seven of the cans on the tuning seeds, rid of their separators' pixels, come out
-// small instead of medium (the size word is the Geometry annotator's; its uncommitted rework
-// reached 0.783 on this segmentation).
-constexpr double kRecallFloor = 0.95, kPrecisionFloor = 0.90, kShapeFloor = 0.94, kSizeFloor = 0.70;
+// small instead of medium (the size word is the Geometry annotator's). With Geometry measuring
+// heights from the support's level around the object (794b267) size is 0.783: floor 0.78.
+constexpr double kRecallFloor = 0.95, kPrecisionFloor = 0.90, kShapeFloor = 0.94, kSizeFloor = 0.78;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
