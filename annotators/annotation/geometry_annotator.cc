@@ -28,14 +28,17 @@ float GeometryAnnotator::SupportLevel(const SupportPlane& plane, const Organized
             x1 = std::min(cloud.width, roi.x + roi.width + margin);
   const int y0 = std::max(0, roi.y - margin);
   const int y1 = std::min(cloud.height, roi.y + roi.height + margin);
+  // At most about 48 x 48 samples: a median needs no more, and a plate's surroundings hold 100k.
+  const int step = std::max(1, std::max(x1 - x0, y1 - y0) / 48);
   std::vector<float> levels;
   const std::vector<int32_t>& inliers = plane.inlier_pixels;
-  for (int y = y0; y < y1 && x0 < x1; ++y) {
+  for (int y = y0; y < y1 && x0 < x1; y += step) {
     const int32_t first = y * cloud.width + x0, last = y * cloud.width + x1;
-    for (auto it = std::lower_bound(inliers.begin(), inliers.end(), first);
-         it != inliers.end() && *it < last; ++it) {
-      const Eigen::Vector3f& p = cloud.points_C[*it];
-      const Eigen::Vector3f& n = normals.normals_C[*it];
+    const size_t begin = static_cast<size_t>(
+        std::lower_bound(inliers.begin(), inliers.end(), first) - inliers.begin());
+    for (size_t k = begin; k < inliers.size() && inliers[k] < last; k += step) {
+      const Eigen::Vector3f& p = cloud.points_C[inliers[k]];
+      const Eigen::Vector3f& n = normals.normals_C[inliers[k]];
       if (!OrganizedCloud::Valid(p) || !(n.dot(up_C) > kMinLevelNormalCos)) continue;
       levels.push_back(up_C.dot(p));
     }

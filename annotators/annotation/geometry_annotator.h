@@ -34,9 +34,10 @@ class GeometryAnnotator final : public Annotator {
 
   /// The level (position along `up_C`, metres, camera frame) of `plane` where a hypothesis with
   /// image rectangle `roi` stands: the median over the plane's inliers in and around `roi` (half
-  /// its larger side, at least 10 px, on every side) whose normals face up, so that a plane fitted
-  /// a little off level does not move the base of what stands far from its centroid. With fewer
-  /// than 20 of them, the fitted plane's level on the line along `up_C` through `near_C`.
+  /// its larger side, at least 10 px, on every side; at most about 48 x 48 of them) whose normals
+  /// face up, so that a plane fitted a little off level does not move the base of what stands far
+  /// from its centroid. With fewer than 20 of them, the fitted plane's level on the line along
+  /// `up_C` through `near_C`.
   /// REQUIRES: `up_C` is a unit vector within 90 degrees of `plane.normal_C`; `cloud` and
   /// `normals` are the frame's.
   static float SupportLevel(const SupportPlane& plane, const OrganizedCloud& cloud,
