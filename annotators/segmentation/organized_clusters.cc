@@ -12,6 +12,25 @@
 namespace sherlock {
 namespace {
 
+// The 90th percentile of a part's heights above its support, for the flat-thing test: the
+// highest point of a knife 12 mm thick lying on the table is 15-16 mm up at a metre (depth noise),
+// its 90th percentile 13.5 mm, a spoon's (15 mm) 16.6 mm. Parts clearly above the threshold keep
+// their highest point: their percentile is not needed.
+float RobustTop(const OrganizedCloud& cloud, const SupportPlane& support, const ClusterPart& part,
+                float needed_below_m) {
+  if (part.top_height_m >= needed_below_m) return part.top_height_m;
+  std::vector<float> heights;
+  heights.reserve(part.pixels.size());
+  for (int32_t i : part.pixels) {
+    const Eigen::Vector3f& p = cloud.points_C[i];
+    if (OrganizedCloud::Valid(p)) heights.push_back(support.HeightOf(p));
+  }
+  if (heights.empty()) return part.top_height_m;
+  const auto at = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() * 9 / 10);
+  std::nth_element(heights.begin(), at, heights.end());
+  return *at;
+}
+
 constexpr float kSameSurfaceCos = 0.8f;   // normals within ~37 degrees: one wall or panel
 constexpr float kLevelCos = 0.7f;         // a normal this close to up is a level surface
 constexpr float kRowTopMargin_m = 0.01f;  // products of a row behind one rise no higher than it
@@ -92,7 +111,8 @@ const AnnotatorDescriptor& OrganizedClustersAnnotator::Descriptor() {
             "pixels either side compared for the crease test"},
            {"min_points", ParameterType::kInt, int64_t{300}, "smallest cluster, in pixels"},
            {"min_object_height_m", ParameterType::kDouble, 0.015,
-            "clusters whose top is lower above the support are dropped, metres"},
+            "clusters whose top (the 90th percentile of their heights above the support) is "
+            "lower are dropped, metres"},
            {"merge_creases", ParameterType::kBool, true,
             "join parts cut by a concave crease that agree in colour, and small fragments"},
            {"fragment_points", ParameterType::kInt, int64_t{1500},
@@ -365,7 +385,11 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
-    if (part.top_height_m < min_object_height_m_) continue;
+    const float needed_m = static_cast<float>(min_object_height_m_);
+    if (part.support >= 0 &&
+        RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) {
+      continue;
+    }
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     if (ContinuesBeyondSupport(part)) continue;
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
