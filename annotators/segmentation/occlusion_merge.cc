@@ -146,6 +146,10 @@ bool WithinFootprint(const ClusterPart& fragment, const ClusterPart& host) {
 // over `lower`'s: a bottle's neck and cap above its shoulder, cut from the body by the depth jump
 // at the shoulder.
 constexpr float kCrownWidth = 0.6f;  // of the RMS radii: a cap 0.5 of its bottle's
+// ... and no narrower than this: a neck is 0.4 of its bottle, while a tube standing in the middle
+// of its rack, centred over the rack's footprint too, is an eighth of it (the rack then held the
+// tube, measured 15 cm tall, and a region search above its believed top found nothing).
+constexpr float kMinCrownWidth = 0.25f;
 // A crown rises this much at least: a neck with its cap 6-7 cm, not a sliver of noisy pixels along
 // a box's top edge (3 mm, which made a tea box 5 mm too tall).
 constexpr float kMinCrownHeight_m = 0.015f;
@@ -154,6 +158,7 @@ bool Crowns(const ClusterPart& upper, const ClusterPart& lower) {
   return std::abs(upper.bottom_height_m - lower.top_height_m) <= kStackTolerance_m &&
          upper.top_height_m - upper.bottom_height_m >= kMinCrownHeight_m &&
          upper.footprint_radius_m < kCrownWidth * lower.footprint_radius_m &&
+         upper.footprint_radius_m > kMinCrownWidth * lower.footprint_radius_m &&
          (upper.footprint_uv_m - lower.footprint_uv_m).norm() < lower.footprint_radius_m;
 }
 

@@ -64,9 +64,9 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
 /// covers most of the fragment's, and whose chromaticity agrees: a mug's handle, cut off by the
 /// depth jump through it, but not a cup beside a plate. A fragment below a quarter of
 /// `fragment_points` may differ more in chromaticity, but not as far as a shelf's grey separator
-/// from the red can beside it. A fragment that crowns the part (begins at its top, narrower,
-/// centred over its footprint: a bottle's neck and cap above the depth jump at its shoulder) joins
-/// it whatever its height range and colour.
+/// from the red can beside it. A fragment that crowns the part (begins at its top, narrower but
+/// no narrower than a quarter of it, centred over its footprint: a bottle's neck and cap above the
+/// depth jump at its shoulder) joins it whatever its height range and colour.
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
                            std::vector<ClusterPart>& parts);
 
