@@ -136,6 +136,72 @@ bool IsContainer(const Hypothesis& h, const SupportPlane& region_top, const Orga
   return valid > 0 && static_cast<double>(below) > kSameShare * static_cast<double>(valid);
 }
 
+// Whether the found parts of `whole` are separate objects: two or more of them, and no pixel of
+// one within kApartPixels of another's. The whole-frame search may join things standing apart
+// (tubes above their rack's top, 2.4 cm between them); the pieces a finer search cuts one object
+// into (the bowl on the plate, cut at its creases) touch.
+constexpr int kApartPixels = 2;
+
+bool FoundApart(const Hypothesis& whole, const std::vector<Found>& found,
+                const OrganizedCloud& cloud) {
+  std::vector<int> label(static_cast<size_t>(cloud.width) * cloud.height, -1);
+  std::vector<int> parts;
+  for (size_t f = 0; f < found.size(); ++f) {
+    if (!MostlyWithin(found[f].hyp, whole)) continue;
+    parts.push_back(static_cast<int>(f));
+    for (int32_t i : found[f].hyp.pixels()) label[i] = static_cast<int>(f);
+  }
+  if (parts.size() < 2) return false;
+  for (int f : parts) {
+    for (int32_t i : found[f].hyp.pixels()) {
+      const int x = i % cloud.width, y = i / cloud.width;
+      for (int dy = -kApartPixels; dy <= kApartPixels; ++dy) {
+        for (int dx = -kApartPixels; dx <= kApartPixels; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= cloud.width || ny >= cloud.height) continue;
+          const int other = label[static_cast<size_t>(ny) * cloud.width + nx];
+          if (other >= 0 && other != f) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+// `container` without the pixels of `found` that are more within it than not or that stand
+// above the region's top (the rack without the tube that was joined to it through its top), as
+// hypothesis `id` with only its Cluster, to be described again; nullopt when nothing was taken
+// out or too little is left.
+std::optional<Hypothesis> WithoutFound(const Hypothesis& container, const std::vector<Found>& found,
+                                       const OrganizedCloud& cloud, int id) {
+  std::vector<char> taken(static_cast<size_t>(cloud.width) * cloud.height, 0);
+  bool any = false;
+  for (const Found& f : found) {
+    if (Overlap(f.hyp.pixels(), container.pixels()) == 0) continue;
+    for (int32_t i : f.hyp.pixels()) taken[i] = 1;
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  std::vector<int32_t> kept;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int valid = 0, x0 = cloud.width, y0 = cloud.height, x1 = -1, y1 = -1;
+  for (int32_t i : container.pixels()) {
+    if (taken[i]) continue;
+    kept.push_back(i);
+    const int x = i % cloud.width, y = i / cloud.width;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    const Eigen::Vector3f& p = cloud.points_C[i];
+    if (OrganizedCloud::Valid(p)) sum += p.cast<double>(), ++valid;
+  }
+  if (kept.size() == container.pixels().size() || valid == 0) return std::nullopt;
+  const Cluster* had = container.Get<Cluster>();
+  Cluster cluster = had != nullptr ? *had : Cluster{};
+  cluster.centroid_C = sum / valid;
+  Hypothesis out(id, std::move(kept), Roi{x0, y0, x1 - x0 + 1, y1 - y0 + 1});
+  out.Add(std::move(cluster));
+  return out;
+}
+
 // The step of `plan`'s pipeline for `annotator`, with the parameters the plan gives it.
 StepSpec StepOf(const kb::Plan& plan, const std::string& annotator) {
   for (const StepSpec& s : plan.ToPipelineSpec("region").steps) {
@@ -214,10 +280,10 @@ Result<size_t> SearchRegions(const Registry& registry, Executor& executor, const
       const int support = static_cast<int>(planes->planes.size() + tops.size());
       tops.push_back(*top);
       for (const Hypothesis& h : search.hypotheses()) {
+        // (Finds that repeat a hypothesis of the frame are dropped below, once it is known
+        // which hypotheses are split: one of two tubes joined above the rack is most of them.)
         const bool known = std::any_of(found.begin(), found.end(),
-                                       [&](const Found& f) { return SameRegion(f.hyp, h); }) ||
-                           std::any_of(cas.hypotheses().begin(), cas.hypotheses().end(),
-                                       [&](const Hypothesis& c) { return SameRegion(c, h); });
+                                       [&](const Found& f) { return SameRegion(f.hyp, h); });
         if (!known) found.push_back({OnSupport(h, support, 0), *top});
       }
     }
@@ -226,33 +292,54 @@ Result<size_t> SearchRegions(const Registry& registry, Executor& executor, const
   const std::vector<Hypothesis>& before = cas.hypotheses();
   std::vector<char> split = SplitByFound(before, found);
   // Only a container is split into what was found in it (the rack the whole-frame search joined
-  // with its tubes); an object standing on the region's top (the bowl on the plate) stays whole,
-  // and what the finer search found of it are its fragments.
+  // with its tubes), or a hypothesis the finer search found to be separate objects (tubes joined
+  // above the rack's top); an object standing on the region's top (the bowl on the plate) stays
+  // whole, and what the finer search found of it are its fragments.
   for (size_t i = 0; i < before.size(); ++i) {
     if (!split[i]) continue;
-    split[i] = std::any_of(found.begin(), found.end(), [&](const Found& f) {
-      return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
-             IsContainer(before[i], f.region_top, *cloud);
-    });
+    split[i] = std::any_of(found.begin(), found.end(),
+                           [&](const Found& f) {
+                             return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
+                                    IsContainer(before[i], f.region_top, *cloud);
+                           }) ||
+               FoundApart(before[i], found, *cloud);
   }
   // A found part of a hypothesis that stays whole is that object's part (a fragment of the bowl
   // on the plate), unless the hypothesis is the container itself (the rack with its tubes).
+  // A find that repeats a hypothesis that stays is that hypothesis.
   std::erase_if(found, [&](const Found& f) {
     for (size_t i = 0; i < before.size(); ++i) {
-      if (!split[i] && MostlyWithin(f.hyp, before[i]) &&
-          !IsContainer(before[i], f.region_top, *cloud)) {
+      if (split[i]) continue;
+      if (SameRegion(f.hyp, before[i])) return true;
+      if (MostlyWithin(f.hyp, before[i]) && !IsContainer(before[i], f.region_top, *cloud)) {
         return true;
       }
     }
     return false;
   });
-  std::vector<Hypothesis> all;
+  std::vector<Hypothesis> all, trimmed;
   size_t first_undescribed = 0;
   for (size_t i = 0; i < before.size(); ++i) {
     if (split[i]) continue;
+    const bool container = std::any_of(found.begin(), found.end(), [&](const Found& f) {
+      return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
+             IsContainer(before[i], f.region_top, *cloud);
+    });
+    if (container) {
+      std::optional<Hypothesis> rest = WithoutFound(before[i], found, *cloud, 0);
+      if (rest) {
+        trimmed.push_back(std::move(*rest));
+        continue;
+      }
+    }
     if (i < first_new) ++first_undescribed;
     all.emplace_back(static_cast<int>(all.size()), before[i].pixels(), before[i].roi());
     all.back().annotations() = before[i].annotations();
+  }
+  // Described again, after those that keep their annotations.
+  for (Hypothesis& t : trimmed) {
+    all.emplace_back(static_cast<int>(all.size()), t.pixels(), t.roi());
+    all.back().annotations() = t.annotations();
   }
   for (const Found& f : found) {
     all.emplace_back(static_cast<int>(all.size()), f.hyp.pixels(), f.hyp.roi());
