@@ -55,6 +55,18 @@ Result<Pipeline> ContinuousPipeline() {
   return Pipeline::Build(BuiltinRegistry(), *spec);
 }
 
+// Expects every object whose id begins with `prefix` (the scene's "can#", "tea#", ...) to be
+// found, naming the seed and the cause of each miss; returns how many there were.
+int ExpectFoundAll(const SyntheticReport& report, const std::string& prefix) {
+  int n = 0;
+  for (const SyntheticObjectResult& o : report.objects) {
+    if (o.id.rfind(prefix, 0) != 0) continue;
+    ++n;
+    EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
+  }
+  return n;
+}
+
 // Held-out seeds only (kSyntheticHeldOutSeeds); the rule for which objects count is
 // VisibilityRule's (3 cm and more, 200 visible px, half of it in view). `sherlock evaluate
 // --synthetic --details` prints the same figures with every miss and its cause.
@@ -92,12 +104,7 @@ TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
       *pipeline, executor, {"supermarket-shelf"},
       std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
   ASSERT_TRUE(report.ok()) << report.status();
-  int cans = 0;
-  for (const SyntheticObjectResult& o : report->objects) {
-    if (o.id.rfind("can#", 0) != 0) continue;
-    ++cans;
-    EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
-  }
+  const int cans = ExpectFoundAll(*report, "can#");
   EXPECT_GE(cans, 18) << "fewer front cans counted than the scene shows";
 }
 
@@ -140,12 +147,7 @@ TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
       VisibilityRule{}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_GE(hypotheses, 60);
-  int teas = 0;
-  for (const SyntheticObjectResult& o : report->objects) {
-    if (o.id.rfind("tea#", 0) != 0) continue;
-    ++teas;
-    EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
-  }
+  const int teas = ExpectFoundAll(*report, "tea#");
   EXPECT_EQ(teas, 9) << "the three front tea boxes on each of the three seeds";
 }
 
@@ -215,12 +217,7 @@ TEST(SyntheticScenes, TheFrontBoxOfADeepShelfRowIsNoFurniture) {
       *pipeline, executor, {"supermarket-shelf"},
       std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
   ASSERT_TRUE(report.ok()) << report.status();
-  int boxes = 0;
-  for (const SyntheticObjectResult& o : report->objects) {
-    if (o.id.rfind("cereal#", 0) != 0) continue;
-    ++boxes;
-    EXPECT_TRUE(o.found) << "seed " << o.seed << ": " << o.id << " " << o.miss_reason;
-  }
+  const int boxes = ExpectFoundAll(*report, "cereal#");
   EXPECT_EQ(boxes, 15) << "the five front cereal boxes on each of the three seeds";
   // Nor are the shelf's side panels or the room's walls, which show no level top, objects.
   EXPECT_GE(report->precision(), 0.98);
