@@ -123,9 +123,18 @@ int main(int argc, char** argv) {
   }
   auto& c = *client.value();
 
+  // The load starts once the daemon answers: before its first frame it answers "no frame has
+  // been analysed yet", which is right but no failure of the soak.
+  for (const auto give_up = Clock::now() + 60s;
+       c.Query("(detect (an object))", 10s).status_code != 0 && Clock::now() < give_up;) {
+    std::this_thread::sleep_for(100ms);
+  }
+
   std::mutex mu;
   std::vector<double> latencies_ms;
   std::atomic<int> failures{0};
+  std::string first_failure;  // under mu
+  const auto begin_load = Clock::now();
   std::atomic<bool> stop{false};
   std::atomic<int> objects{0};  // in the latest answer to (detect (an object))
   std::thread load([&] {
@@ -138,7 +147,13 @@ int main(int argc, char** argv) {
       const auto start = Clock::now();
       const auto r = c.Query(text, 10s);
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-      if (r.status_code != 0) ++failures;
+      if (r.status_code != 0 && failures++ == 0) {
+        std::lock_guard lock(mu);
+        first_failure = "'" + text + "': status " + std::to_string(r.status_code) + ", " +
+                        r.status_message + " (after " +
+                        std::to_string(std::chrono::duration<double>(start - begin_load).count()) +
+                        " s)";
+      }
       if (i % 2 == 1 && r.status_code == 0) objects = static_cast<int>(r.objects.size());
       {
         std::lock_guard lock(mu);
@@ -208,6 +223,8 @@ int main(int argc, char** argv) {
       rss.back() - anon.back(), peak_first, peak_all, rise, span_h * 60, allowed, max_growth);
   const bool unbounded = rise > allowed;
   std::printf("%s\n", unbounded ? "RSS: UNBOUNDED growth (a leak)" : "RSS: bounded");
-  if (failures > 0) std::printf("%d queries failed\n", failures.load());
+  if (failures > 0) {
+    std::printf("%d queries failed; the first: %s\n", failures.load(), first_failure.c_str());
+  }
   return unbounded ? 1 : 0;
 }
