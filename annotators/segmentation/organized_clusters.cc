@@ -386,10 +386,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
     const float needed_m = static_cast<float>(min_object_height_m_);
-    if (part.support >= 0 &&
-        RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) {
-      continue;
-    }
+    if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     if (ContinuesBeyondSupport(part)) continue;
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));

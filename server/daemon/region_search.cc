@@ -168,10 +168,19 @@ bool FoundApart(const Hypothesis& whole, const std::vector<Found>& found,
   return true;
 }
 
-// `container` without the pixels of `found` that are more within it than not or that stand
-// above the region's top (the rack without the tube that was joined to it through its top), as
-// hypothesis `id` with only its Cluster, to be described again; nullopt when nothing was taken
-// out or too little is left.
+// Whether `h` is the container of one of `found`: it overlaps a find and is mostly below that
+// find's region top (the rack, with the tubes found on it).
+bool ContainsAFind(const Hypothesis& h, const std::vector<Found>& found,
+                   const OrganizedCloud& cloud) {
+  return std::any_of(found.begin(), found.end(), [&](const Found& f) {
+    return Overlap(f.hyp.pixels(), h.pixels()) > 0 && IsContainer(h, f.region_top, cloud);
+  });
+}
+
+// `container` without the pixels of the finds that overlap it (the rack without the tube that
+// was joined to it through its top), as hypothesis `id` with only its Cluster (its centroid that
+// of what is left), to be described again; nullopt when no find overlaps it or nothing of it with
+// depth is left.
 std::optional<Hypothesis> WithoutFound(const Hypothesis& container, const std::vector<Found>& found,
                                        const OrganizedCloud& cloud, int id) {
   std::vector<char> taken(static_cast<size_t>(cloud.width) * cloud.height, 0);
@@ -297,12 +306,7 @@ Result<size_t> SearchRegions(const Registry& registry, Executor& executor, const
   // whole, and what the finer search found of it are its fragments.
   for (size_t i = 0; i < before.size(); ++i) {
     if (!split[i]) continue;
-    split[i] = std::any_of(found.begin(), found.end(),
-                           [&](const Found& f) {
-                             return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
-                                    IsContainer(before[i], f.region_top, *cloud);
-                           }) ||
-               FoundApart(before[i], found, *cloud);
+    split[i] = ContainsAFind(before[i], found, *cloud) || FoundApart(before[i], found, *cloud);
   }
   // A found part of a hypothesis that stays whole is that object's part (a fragment of the bowl
   // on the plate), unless the hypothesis is the container itself (the rack with its tubes).
@@ -321,11 +325,7 @@ Result<size_t> SearchRegions(const Registry& registry, Executor& executor, const
   size_t first_undescribed = 0;
   for (size_t i = 0; i < before.size(); ++i) {
     if (split[i]) continue;
-    const bool container = std::any_of(found.begin(), found.end(), [&](const Found& f) {
-      return Overlap(f.hyp.pixels(), before[i].pixels()) > 0 &&
-             IsContainer(before[i], f.region_top, *cloud);
-    });
-    if (container) {
+    if (ContainsAFind(before[i], found, *cloud)) {
       std::optional<Hypothesis> rest = WithoutFound(before[i], found, *cloud, 0);
       if (rest) {
         trimmed.push_back(std::move(*rest));
