@@ -276,22 +276,18 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
         }
         // One object is no wider than OrganizedClusters keeps: two products either side of the
         // one in front of them (a shelf row pushed back beside a full one) stay two.
+        const float joint_radius = JointRadius(left, right);
+        if (joint_radius > kMaxObjectRadius_m) continue;
+        if (!SplitByOccluder(cloud, left, right)) continue;
         const size_t na = left.pixels.size(), nb = right.pixels.size();
         const float wl = static_cast<float>(na) / static_cast<float>(na + nb), wr = 1.f - wl;
-        const float d2 = (left.footprint_uv_m - right.footprint_uv_m).squaredNorm();
-        const float joint_r2 = wl * left.footprint_radius_m * left.footprint_radius_m +
-                               wr * right.footprint_radius_m * right.footprint_radius_m +
-                               wl * wr * d2;
-        if (joint_r2 > kMaxObjectRadius_m * kMaxObjectRadius_m) continue;
-        if (!SplitByOccluder(cloud, left, right)) continue;
         left.pixels.insert(left.pixels.end(), right.pixels.begin(), right.pixels.end());
         right.pixels.clear();
-        const float wa = static_cast<float>(na) / static_cast<float>(na + nb);
-        left.mean_rgb = wa * left.mean_rgb + (1.f - wa) * right.mean_rgb;
+        left.mean_rgb = wl * left.mean_rgb + wr * right.mean_rgb;
         left.top_height_m = std::max(left.top_height_m, right.top_height_m);
         left.bottom_height_m = std::min(left.bottom_height_m, right.bottom_height_m);
         left.footprint_uv_m = wl * left.footprint_uv_m + wr * right.footprint_uv_m;
-        left.footprint_radius_m = std::sqrt(joint_r2);
+        left.footprint_radius_m = joint_radius;
         RefreshPixelStats(cloud, left);
         right.row_max = -1;
         merged = true;
@@ -353,13 +349,8 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     target.bottom_height_m = std::min(target.bottom_height_m, source.bottom_height_m);
     // The union's footprint: its centre is the weighted mean, and its RMS radius about that
     // centre follows from each piece's radius and offset (the parallel-axis rule), exactly.
-    const Eigen::Vector2f centre = (wt * target.footprint_uv_m + ws * source.footprint_uv_m) / sum;
-    const float spread = wt * (target.footprint_radius_m * target.footprint_radius_m +
-                               (target.footprint_uv_m - centre).squaredNorm()) +
-                         ws * (source.footprint_radius_m * source.footprint_radius_m +
-                               (source.footprint_uv_m - centre).squaredNorm());
-    target.footprint_uv_m = centre;
-    target.footprint_radius_m = std::sqrt(spread / sum);
+    target.footprint_radius_m = JointRadius(target, source);
+    target.footprint_uv_m = (wt * target.footprint_uv_m + ws * source.footprint_uv_m) / sum;
     grown[root] = 1;
     for (int32_t i : source.pixels) part_of_pixel[i] = root;
     target.pixels.insert(target.pixels.end(), source.pixels.begin(), source.pixels.end());
