@@ -1,6 +1,7 @@
 #include "annotators/annotation/geometry_annotator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -18,7 +19,62 @@ constexpr size_t kMinLevelSamples = 20;
 // anything stands.
 constexpr float kMinLevelNormalCos = 0.9f;
 
+// The top test: a hypothesis's highest points are those within kTopBand_m of its top; from each
+// (at most kMaxTopSamples of them) it walks up the image as far as kWalkUp_m along world up
+// would go, looking for a jump in depth of kDepthJump_m or more.
+constexpr float kTopBand_m = 0.01f;
+constexpr float kWalkUp_m = 0.06f;
+constexpr float kDepthJump_m = 0.03f;
+constexpr size_t kMaxTopSamples = 200;
+
 }  // namespace
+
+bool GeometryAnnotator::TopOccluded(const std::vector<int32_t>& pixels, const OrganizedCloud& cloud,
+                                    const Intrinsics& intrinsics, const Eigen::Vector3f& up_C,
+                                    float top_level) {
+  std::vector<int32_t> highest;
+  for (int32_t i : pixels) {
+    const Eigen::Vector3f& p = cloud.points_C[i];
+    if (OrganizedCloud::Valid(p) && up_C.dot(p) >= top_level - kTopBand_m) highest.push_back(i);
+  }
+  const size_t step = std::max<size_t>(1, highest.size() / kMaxTopSamples);
+  int hidden = 0, open = 0;
+  for (size_t k = 0; k < highest.size(); k += step) {
+    const Eigen::Vector3f& p = cloud.points_C[highest[k]];
+    const Eigen::Vector3f end = p + kWalkUp_m * up_C;
+    if (end.z() <= 0.f) continue;
+    const Eigen::Vector2f from(static_cast<float>(highest[k] % cloud.width),
+                               static_cast<float>(highest[k] / cloud.width));
+    const Eigen::Vector2f to = intrinsics.Project(end);
+    const int steps = static_cast<int>(std::ceil((to - from).norm()));
+    // Walk up the image from the point over whatever continues its surface (the rest of the
+    // hypothesis, a neck the segmenter left apart), until the depth jumps: nearer is an occluder,
+    // farther is what is behind an open top.
+    float depth = p.norm();
+    for (int n = 1; n <= steps; ++n) {
+      const Eigen::Vector2f at = from + (to - from) * (static_cast<float>(n) / steps);
+      const int x = static_cast<int>(std::lround(at.x())),
+                y = static_cast<int>(std::lround(at.y()));
+      if (x < 0 || y < 0 || x >= cloud.width || y >= cloud.height) {
+        ++hidden;  // the frame's edge cuts it
+        break;
+      }
+      const Eigen::Vector3f& q = cloud.points_C[static_cast<size_t>(y) * cloud.width + x];
+      if (!OrganizedCloud::Valid(q)) continue;  // a depth shadow says nothing
+      const float d = q.norm();
+      if (d < depth - kDepthJump_m) {
+        ++hidden;
+        break;
+      }
+      if (d > depth + kDepthJump_m) {
+        ++open;
+        break;
+      }
+      depth = d;
+    }
+  }
+  return hidden > open;
+}
 
 float GeometryAnnotator::SupportLevel(const SupportPlane& plane, const OrganizedCloud& cloud,
                                       const NormalMap& normals, const Roi& roi,
@@ -142,6 +198,12 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
     SemanticSize size;
     size.source = "Geometry";
     size.size = SizeOf(geometry.extent_m.maxCoeff());
+    // A hidden top makes the height a lower bound: the size may be a class larger than it says
+    // (never smaller), which the belief state's fusion weighs against a view of the whole thing.
+    if (size.size != "big" &&
+        TopOccluded(hyp.pixels(), *cloud, cas.frame().intrinsics, z_C, level + top)) {
+      size.confidence = kTopOccludedConfidence;
+    }
     hyp.Add(std::move(geometry));
     hyp.Add(std::move(pose));
     hyp.Add(std::move(size));

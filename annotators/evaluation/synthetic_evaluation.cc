@@ -52,6 +52,37 @@ int UnhiddenPixels(const std::vector<Primitive>& primitives, uint16_t label, con
   return count;
 }
 
+// The highest point of an object's box in the world (boxes and cylinders stand upright or lie
+// rotated; the box's corners bound both).
+double TopOf(const SceneObject& o) {
+  double top = -1e9;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d c((corner & 1 ? 0.5 : -0.5) * o.extent_m.x(),
+                            (corner & 2 ? 0.5 : -0.5) * o.extent_m.y(),
+                            (corner & 4 ? 0.5 : -0.5) * o.extent_m.z());
+    top = std::max(top, (o.X_WO * c).z());
+  }
+  return top;
+}
+
+// The highest world z of each label's visible pixels in the noiseless render.
+std::map<uint16_t, double> HighestVisible(const CleanRender& clean, const Frame& frame) {
+  std::map<uint16_t, double> highest;
+  const Eigen::Isometry3d& X_WC = *frame.X_WC;
+  for (int y = 0; y < clean.labels.height(); ++y) {
+    for (int x = 0; x < clean.labels.width(); ++x) {
+      const float z = clean.depth_m.at(x, y);
+      if (!(z > 0.f)) continue;
+      const Eigen::Vector3d p_W =
+          X_WC * frame.intrinsics.Unproject(static_cast<float>(x), static_cast<float>(y), z)
+                     .cast<double>();
+      auto [it, inserted] = highest.emplace(clean.labels.at(x, y), p_W.z());
+      if (!inserted) it->second = std::max(it->second, p_W.z());
+    }
+  }
+  return highest;
+}
+
 void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame, const Cas& cas,
                 const Scene& scene, const VisibilityRule& rule, SyntheticReport& report) {
   std::map<uint16_t, const SceneObject*> by_label;
@@ -78,6 +109,8 @@ void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame
   std::vector<Eigen::Vector3d> truth, uncounted;
   std::vector<uint16_t> truth_label;
   const std::vector<Primitive> primitives = scene.Primitives();
+  const std::map<uint16_t, double> highest = HighestVisible(
+      SceneRenderer::RenderClean(primitives, frame.X_WC->cast<float>(), frame.intrinsics), frame);
   for (const auto& [label, v] : visible) {
     const SceneObject* o = by_label[label];
     const Eigen::Vector3d centroid = v.sum / v.pixels;
@@ -131,13 +164,18 @@ void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame
     r.want_color = o.color_word;
     r.want_shape = o.shape;
     r.want_size = o.size_class;
+    const auto seen = highest.find(o.label);
+    r.top_in_view = seen != highest.end() && seen->second >= TopOf(o) - rule.top_tolerance_m;
     r.color = r.shape = r.size = "-";
     if (match[t] >= 0) {
       r.found = true;
       const Hypothesis& hyp = *hyp_of[match[t]];
       if (const auto* c = hyp.Get<SemanticColor>()) r.color = c->color;
       if (const auto* s = hyp.Get<Shape>()) r.shape = s->shape;
-      if (const auto* z = hyp.Get<SemanticSize>()) r.size = z->size;
+      if (const auto* z = hyp.Get<SemanticSize>()) {
+        r.size = z->size;
+        r.size_confidence = z->confidence;
+      }
     } else {
       const int own = static_cast<int>(r.visible_pixels);
       int best = -1, best_pixels = 0, parts = 0;
@@ -217,7 +255,31 @@ double SyntheticReport::shape_share() const {
 double SyntheticReport::size_share() const {
   return Share(static_cast<int>(std::count_if(objects.begin(), objects.end(),
                                               [](const auto& o) { return o.size_ok(); })),
-               matched());
+               size_scored());
+}
+int SyntheticReport::size_scored() const {
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(),
+                                        [](const auto& o) { return o.found && o.top_in_view; }));
+}
+int SyntheticReport::top_hidden_matched() const {
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(),
+                                        [](const auto& o) { return o.found && !o.top_in_view; }));
+}
+int SyntheticReport::top_hidden_size_right() const {
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [](const auto& o) {
+    return o.found && !o.top_in_view && o.size == o.want_size;
+  }));
+}
+
+SyntheticReport::TopTest SyntheticReport::top_test() const {
+  TopTest t;
+  for (const auto& o : objects) {
+    if (!o.found || o.size == "big" || o.size == "-") continue;
+    const int k = o.top_in_view ? 1 : 0;
+    ++t.objects[k];
+    if (o.size_confidence < 1.0) ++t.said_hidden[k];
+  }
+  return t;
 }
 
 Result<SyntheticReport> EvaluateSynthetic(
@@ -274,6 +336,17 @@ std::string FormatSyntheticReport(const SyntheticReport& report, bool details) {
                 "left out: %d objects in view below 3 cm, %d hidden (under 200 px or half)\n",
                 report.small, report.hidden);
   out += line;
+  std::snprintf(
+      line, sizeof(line),
+      "size not scored: %d matched objects whose top is hidden (%d of them right anyway)\n",
+      report.top_hidden_matched(), report.top_hidden_size_right());
+  out += line;
+  const SyntheticReport::TopTest top = report.top_test();
+  std::snprintf(line, sizeof(line),
+                "Geometry says the top is hidden for %d of %d such objects (sized below big), and "
+                "for %d of %d whose top is in view\n",
+                top.said_hidden[0], top.objects[0], top.said_hidden[1], top.objects[1]);
+  out += line;
   if (!details) return out;
   for (const auto& o : report.objects) {
     if (!o.found) {
@@ -281,12 +354,15 @@ std::string FormatSyntheticReport(const SyntheticReport& report, bool details) {
                     static_cast<unsigned long long>(o.seed), o.id.c_str(), o.visible_pixels,
                     o.miss_reason.c_str());
       out += line;
-    } else if (!o.color_ok() || !o.shape_ok() || !o.size_ok()) {
+    } else if (!o.color_ok() || !o.shape_ok() || o.size != o.want_size) {
+      std::string notes;
+      if (!o.top_in_view) notes += "; top hidden, size not scored";
+      if (o.size_confidence < 1.0) notes += "; Geometry: top hidden";
       std::snprintf(line, sizeof(line),
-                    "  %s seed %llu: %s colour %s/%s shape %s/%s size %s/%s (got/want)\n",
+                    "  %s seed %llu: %s colour %s/%s shape %s/%s size %s/%s (got/want%s)\n",
                     o.scene.c_str(), static_cast<unsigned long long>(o.seed), o.id.c_str(),
                     o.color.c_str(), o.want_color.c_str(), o.shape.c_str(), o.want_shape.c_str(),
-                    o.size.c_str(), o.want_size.c_str());
+                    o.size.c_str(), o.want_size.c_str(), notes.c_str());
       out += line;
     }
   }

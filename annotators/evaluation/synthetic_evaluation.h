@@ -24,10 +24,16 @@ namespace sherlock {
 ///    front is volumetric counting (issue 9's FacingCount), not table-top segmentation.
 /// Hypotheses of objects that do not count (a spoon, a tube, a product hidden behind another)
 /// count neither way.
+/// A counted object's size is scored only when its top is in view: some visible point of it is
+/// within `top_tolerance_m` of its highest point. A bottle in a shelf's back row whose shoulders
+/// and cap are behind the floor above shows a lower bound of its height, and no measurement of
+/// the part in view tells 0.25 m from 0.28 m (Geometry says so: Geometry::top_occluded). The
+/// report says how many matched objects this leaves unscored and how many of them are right.
 struct VisibilityRule {
   double min_extent_m = 0.03;
   size_t min_visible_pixels = 200;
   double min_visible_share = 0.5;
+  double top_tolerance_m = 0.01;
 };
 
 /// The render seeds never used while tuning the continuous pipeline's parameters. The scene
@@ -41,15 +47,17 @@ struct SyntheticObjectResult {
   uint64_t seed = 0;
   std::string id;
   size_t visible_pixels = 0;
-  bool found = false;  // a hypothesis matched it one to one (centroids within 5 cm)
+  bool found = false;       // a hypothesis matched it one to one (centroids within 5 cm)
+  bool top_in_view = true;  // VisibilityRule: its size is scored
   // Why it was not found: "not segmented" (no hypothesis holds 30% of its pixels), "merged with
   // <ids>" (its hypothesis also holds most of another object), "split into N parts", "off centre".
   std::string miss_reason;
   std::string color, shape, size;                 // of the matched hypothesis, "-" if none
+  double size_confidence = 0.0;                   // below 1 when Geometry saw its top hidden
   std::string want_color, want_shape, want_size;  // the ground truth
   bool color_ok() const { return found && color == want_color; }
   bool shape_ok() const { return found && shape == want_shape; }
-  bool size_ok() const { return found && size == want_size; }
+  bool size_ok() const { return found && top_in_view && size == want_size; }
 };
 
 /// A hypothesis matched to no counted object, with what its pixels mostly show.
@@ -74,7 +82,18 @@ struct SyntheticReport {
   // Shares of the matched objects whose attribute is right.
   double color_share() const;
   double shape_share() const;
-  double size_share() const;
+  double size_share() const;  // of the matched objects whose top is in view
+  int size_scored() const;    // matched, top in view
+  int top_hidden_matched() const;
+  int top_hidden_size_right() const;
+  // Geometry's top test (TopOccluded lowers the confidence of a size below big) against the
+  // truth, over the matched objects sized below big: [0] those whose top is hidden, [1] those
+  // whose top is in view.
+  struct TopTest {
+    int said_hidden[2] = {0, 0};
+    int objects[2] = {0, 0};
+  };
+  TopTest top_test() const;
 };
 
 /// Renders each of `scenes` (built-in names) from its default camera with every seed, runs

@@ -255,6 +255,75 @@ TEST(GeometryAnnotator, ShelfProductsAreAsTallAsTheyAreOnTheirFittedOffLevelFloo
   EXPECT_GE(measured, 24);  // 8 cans and 3 tea boxes in view on each seed, most found
 }
 
+// TopOccluded on a made-up frame: an object's front (depth 1.0 m, rows 40..79 of a 60 x 100 image,
+// camera y down, so up is -y) and what the image shows above it.
+class TopOccludedTest : public ::testing::Test {
+ protected:
+  static constexpr int kWidth = 60, kHeight = 100;
+  TopOccludedTest() {
+    intrinsics_.fx = intrinsics_.fy = 500.0;
+    intrinsics_.cx = 29.5;
+    intrinsics_.cy = 49.5;
+    intrinsics_.width = kWidth;
+    intrinsics_.height = kHeight;
+    cloud_.width = kWidth;
+    cloud_.height = kHeight;
+    cloud_.points_C.assign(kWidth * kHeight, Eigen::Vector3f::Constant(NAN));  // no depth
+    Fill(0, kHeight, 2.0f);                                                    // a wall far behind
+    Fill(40, 80, 1.0f);
+    for (int y = 40; y < 80; ++y) {
+      for (int x = 20; x < 40; ++x) object_.push_back(y * kWidth + x);
+    }
+  }
+  // Rows [y0, y1) of the image show a surface facing the camera at `depth` (columns 10..49).
+  void Fill(int y0, int y1, float depth) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 10; x < 50; ++x) {
+        cloud_.points_C[y * kWidth + x] = intrinsics_.Unproject(x, y, depth);
+      }
+    }
+  }
+  bool Occluded() const {
+    const float top = up_C_.dot(cloud_.at(30, 40));  // the object's top row
+    return GeometryAnnotator::TopOccluded(object_, cloud_, intrinsics_, up_C_, top);
+  }
+  Intrinsics intrinsics_;
+  OrganizedCloud cloud_;
+  std::vector<int32_t> object_;
+  const Eigen::Vector3f up_C_{0.f, -1.f, 0.f};
+};
+
+TEST_F(TopOccludedTest, OpenWhenWhatIsAboveTheTopIsFartherAway) { EXPECT_FALSE(Occluded()); }
+
+TEST_F(TopOccludedTest, HiddenUnderANearerSurface) {
+  Fill(0, 40, 0.6f);  // the front of a shelf floor above, 40 cm nearer
+  EXPECT_TRUE(Occluded());
+}
+
+TEST_F(TopOccludedTest, HiddenPastTheRestOfItsOwnSurfaceAndADepthShadow) {
+  Fill(36, 40, 1.0f);  // a neck the segmenter left out of the object, 4 px (0.8 cm) tall
+  for (int y = 34; y < 36; ++y) {
+    for (int x = 10; x < 50; ++x) cloud_.points_C[y * kWidth + x] = Eigen::Vector3f::Constant(NAN);
+  }
+  Fill(0, 34, 0.7f);  // then the floor above
+  EXPECT_TRUE(Occluded());
+}
+
+TEST_F(TopOccludedTest, HiddenWhenTheFrameEndsAboveIt) {
+  // The object reaches the image's top row: 6 cm higher is outside the frame.
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 20; x < 40; ++x) object_.push_back(y * kWidth + x);
+  }
+  Fill(0, 80, 1.0f);
+  const float top = up_C_.dot(cloud_.at(30, 0));
+  EXPECT_TRUE(GeometryAnnotator::TopOccluded(object_, cloud_, intrinsics_, up_C_, top));
+}
+
+TEST_F(TopOccludedTest, UndecidedWhenAboveContinuesFurtherThanTheWalk) {
+  Fill(0, 40, 1.0f);  // flush with a wall behind it: no jump within 6 cm, so not hidden
+  EXPECT_FALSE(Occluded());
+}
+
 TEST(SemanticMap, ParsesRegionsAndNamesWhatIsWrong) {
   auto map = ParseSemanticMap(
       "regions:\n  - {name: counter_top, category: CounterTop, min: [0, 0, 0.8], max: [1, 1, 1]}\n"

@@ -44,8 +44,11 @@ namespace {
 // its separator): recall 0.927 -> 0.958, precision 0.908 -> 0.911, shape 0.80 -> 0.946; size 0.764
 // -> 0.707, as seven of the cans on the tuning seeds, rid of their separators' pixels, come out
 // small instead of medium (the size word is the Geometry annotator's). With Geometry measuring
-// heights from the support's level around the object (794b267) size is 0.783: floor 0.78.
-constexpr double kRecallFloor = 0.95, kPrecisionFloor = 0.90, kShapeFloor = 0.94, kSizeFloor = 0.78;
+// heights from the support's level around the object (794b267) size is 0.783. Session 9: size is
+// scored only for objects whose top is in view (VisibilityRule; 15 of the 92 matched held-out
+// objects are not, detergent bottles in the back rows under the floor above and the top floor's
+// pasta cut by the frame's edge): 0.922, floor 0.92.
+constexpr double kRecallFloor = 0.95, kPrecisionFloor = 0.90, kShapeFloor = 0.94, kSizeFloor = 0.92;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
@@ -90,6 +93,25 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
   EXPECT_GE(report->color_share(), 0.98);
   EXPECT_GE(report->shape_share(), kShapeFloor);
   EXPECT_GE(report->size_share(), kSizeFloor);
+}
+
+// Geometry says when a hypothesis's top is hidden (the size is then a lower bound, confidence
+// 0.5), and the truth agrees on the tuning seeds: the shelf's bottles in the back rows under the
+// floor above (and whatever the frame's edge cuts) are said hidden; the objects whose top is in
+// view, on the shelf, the breakfast table and the lab bench, are not.
+TEST(SyntheticScenes, GeometrySaysWhenATopIsHidden) {
+  auto pipeline = ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, BuiltinSceneNames(),
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  ASSERT_TRUE(report.ok()) << report.status();
+  const SyntheticReport::TopTest top = report->top_test();
+  ASSERT_GE(top.objects[0], 9) << "the scene shows fewer hidden tops than it did";
+  ASSERT_GE(top.objects[1], 40);
+  EXPECT_GE(top.said_hidden[0], 0.9 * top.objects[0]);
+  EXPECT_LE(top.said_hidden[1], 0.03 * top.objects[1]);
 }
 
 // The cans of the shelf's third floor stand in facings of different depth between separators:
