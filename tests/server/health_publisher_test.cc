@@ -6,23 +6,16 @@
 
 #include "server/service/query_service.h"
 #include "sherlock/client.h"
+#include "tests/server/in_process_dds.h"
 
 namespace sherlock {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Domains 225..229: apart from world_publisher_test (200..224), query_service_test (100..199) and
-// the integration tests (1..90).
-uint32_t TestDomain() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return 225 + static_cast<uint32_t>(std::hash<std::string>{}(info->name()) % 5);
-}
+uint32_t TestDomain() { return testing::TestDomainIn(225, 5); }
 
-class NoQueries final : public QueryHandler {
- public:
-  void Handle(const IncomingQuery&, AnswerSink& sink) override { sink.Finish(Status::Ok()); }
-};
+using testing::NoQueries;
 
 HealthReport Report(bool yielding, uint64_t engagements) {
   HealthReport r;

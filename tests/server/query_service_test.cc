@@ -16,17 +16,14 @@
 #include <thread>
 
 #include "sherlock/client.h"
+#include "tests/server/in_process_dds.h"
 
 namespace sherlock {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Each test gets its own DDS domain, so that tests running in parallel never see each other.
-uint32_t TestDomain() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return 100 + static_cast<uint32_t>(std::hash<std::string>{}(info->name()) % 100);
-}
+uint32_t TestDomain() { return testing::TestDomainIn(100, 100); }
 
 // Answers with `count` objects named after the query, then ok (or `final` if set).
 class EchoHandler final : public QueryHandler {

@@ -7,22 +7,16 @@
 
 #include "server/service/query_service.h"
 #include "sherlock/client.h"
+#include "tests/server/in_process_dds.h"
 
 namespace sherlock {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Domains 200..224: apart from query_service_test (100..199) and the integration tests (1..90).
-uint32_t TestDomain() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return 200 + static_cast<uint32_t>(std::hash<std::string>{}(info->name()) % 25);
-}
+uint32_t TestDomain() { return testing::TestDomainIn(200, 25); }
 
-class NoQueries final : public QueryHandler {
- public:
-  void Handle(const IncomingQuery&, AnswerSink& sink) override { sink.Finish(Status::Ok()); }
-};
+using testing::NoQueries;
 
 WorldObjectData Object(const std::string& id, double x, const std::string& color = "red") {
   WorldObjectData d;
