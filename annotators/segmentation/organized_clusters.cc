@@ -31,6 +31,34 @@ float RobustTop(const OrganizedCloud& cloud, const SupportPlane& support, const 
   return *at;
 }
 
+// Whether `plane` is the underside of a board seen from below (SupportPlanes raises such a plane
+// to the board's top): most of its inliers face down.
+bool SeenFromBelow(const SupportPlane& plane, const NormalMap& normals, const Eigen::Vector3f& up) {
+  size_t down = 0, level = 0;
+  const size_t step = std::max<size_t>(1, plane.inlier_pixels.size() / 200);
+  for (size_t k = 0; k < plane.inlier_pixels.size(); k += step) {
+    const float along = normals.normals_C[plane.inlier_pixels[k]].dot(up);
+    if (along < -0.7f) ++down;
+    if (along > 0.7f) ++level;
+  }
+  return down > level;
+}
+
+// The 10th percentile of a part's heights above `plane`: where its lowest points are, robust to
+// noise and to a few pixels of what it stands in front of.
+float LowHeight(const OrganizedCloud& cloud, const SupportPlane& plane, const ClusterPart& part) {
+  std::vector<float> heights;
+  heights.reserve(part.pixels.size());
+  for (int32_t i : part.pixels) {
+    const Eigen::Vector3f& p = cloud.points_C[i];
+    if (OrganizedCloud::Valid(p)) heights.push_back(plane.HeightOf(p));
+  }
+  if (heights.empty()) return -1e9f;
+  const auto at = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 10);
+  std::nth_element(heights.begin(), at, heights.end());
+  return *at;
+}
+
 constexpr float kSameSurfaceCos = 0.8f;   // normals within ~37 degrees: one wall or panel
 constexpr float kLevelCos = 0.7f;         // a normal this close to up is a level surface
 constexpr float kRowTopMargin_m = 0.01f;  // products of a row behind one rise no higher than it
@@ -160,6 +188,15 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   // 1. Candidates: the lowest support each point stands on, if any.
   std::vector<HullRaster> hulls;
   for (const auto& plane : planes->planes) hulls.emplace_back(plane);
+  // Boards seen from below (the shelf's top floor above the camera) take no candidates: what is
+  // seen above one is judged as it stands on the support beneath, as before, and a part found
+  // there moves to the board only in step 6 (their separators and side panels, seen from below
+  // along their length, join the board's front face there, and are dropped with it).
+  std::vector<char> from_below(planes->planes.size(), 0);
+  for (size_t s = 0; s < planes->planes.size(); ++s) {
+    from_below[s] = SeenFromBelow(planes->planes[s], *normals, planes->up_C) ? 1 : 0;
+  }
+  const char* const below_list = from_below.data();
   std::vector<int8_t> support(n, -1);
   const float lo = static_cast<float>(min_height_m_), hi = static_cast<float>(max_height_m_);
   // Sizes and pointers held in locals and one store per pixel: a store through int8_t may alias
@@ -174,6 +211,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     float best = hi;
     int8_t on = -1;
     for (size_t s = 0; s < plane_count; ++s) {
+      if (below_list[s]) continue;
       const SupportPlane& plane = plane_list[s];
       const float height = plane.HeightOf(p);
       if (height < lo || height >= best) continue;
@@ -363,7 +401,10 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     }
     return static_cast<double>(level) >= kMinTopShare * static_cast<double>(part.pixels.size());
   };
-  auto ContinuesBeyondSupport = [&](const ClusterPart& part) {
+  // `candidates_of` is the support whose candidates make the part: the one beneath a board seen
+  // from below when the part moved onto the board (StandsOnBoard below); its other candidates
+  // around the part (the board's front face) are no surface beyond the part either.
+  auto ContinuesBeyondSupport = [&](const ClusterPart& part, int candidates_of) {
     const bool has_top = HasTop(part);
     size_t links = 0, foreign = 0;
     for (int32_t i : part.pixels) {
@@ -374,7 +415,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
         if (j < 0 || in_part(j)) continue;
         ++links;
         if (!OrganizedCloud::Valid(pts[j]) || inlier_of[j] >= 0 || support[j] == part.support ||
-            !continuous(i, j, 1.f) || !wall_continues(i, j) || row_behind(part, has_top, j)) {
+            support[j] == candidates_of || !continuous(i, j, 1.f) || !wall_continues(i, j) ||
+            row_behind(part, has_top, j)) {
           continue;
         }
         ++foreign;
@@ -382,13 +424,34 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     }
     return foreign > static_cast<size_t>(foreign_share_ * static_cast<double>(links));
   };
+  // A part whose lowest points lie above the top of a board seen from below, over the board, stands
+  // on it, not on the support beneath: the board is between them. (Pasta boxes on the shelf's top
+  // floor, above the camera, stood 40 cm above the floor below and came out "big".)
+  auto StandsOnBoard = [&](ClusterPart& part) {
+    const Eigen::Vector3f& c = part.centroid_C;
+    int best = -1;
+    float best_low = 0.f;
+    for (size_t s = 0; s < planes->planes.size(); ++s) {
+      const SupportPlane& board = planes->planes[s];
+      if (!from_below[s] || board.HeightOf(c) >= planes->planes[part.support].HeightOf(c)) continue;
+      if (!hulls[s].Inside(board.PlaneCoordinates(c))) continue;
+      const float low = LowHeight(*cloud, board, part);
+      if (low < 0.f || (best >= 0 && low >= best_low)) continue;
+      best = static_cast<int>(s);
+      best_low = low;
+    }
+    if (best >= 0) part.support = best;
+  };
   for (auto& part : parts) {
     if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
+    const int candidates_of = part.support;
+    StandsOnBoard(part);
+    ComputePartStats(*cloud, rgb.get(), planes->planes, part);
     const float needed_m = static_cast<float>(min_object_height_m_);
     if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
-    if (ContinuesBeyondSupport(part)) continue;
+    if (ContinuesBeyondSupport(part, candidates_of)) continue;
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;
     cluster.source = "OrganizedClusters";

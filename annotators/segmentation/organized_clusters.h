@@ -15,7 +15,9 @@ namespace sherlock {
 /// `crease_offset_px` either side turn towards each other by more than `concavity`): that cuts
 /// stacked boxes and touching objects apart while the convex edges of one box keep it whole. Parts
 /// of one object split by a nearer occluder are joined when, row by row, everything between them is
-/// in front of both and their colours and heights agree (ClusterMerger in the .cc).
+/// in front of both and their colours and heights agree (ClusterMerger in the .cc). A part whose
+/// lowest points lie above a board seen from below (a shelf floor above the camera: its inliers
+/// face down) and over it stands on that board, not on the support beneath it.
 ///
 /// Inputs: views cloud, normals, planes, rgb. Outputs: hypotheses with a Cluster annotation.
 /// Thread-safety: Process() is reentrant.

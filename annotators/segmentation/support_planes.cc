@@ -276,6 +276,48 @@ bool JoinNearbyFragments(const std::vector<PlaneFit>& candidates,
   return joined;
 }
 
+// Neighbours one pixel apart in the image on one surface: the jump allowed grows with depth.
+bool Continuous(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  const float z = a.z();
+  return std::abs(a.z() - b.z()) < std::max(0.006f, 0.015f * z * z);
+}
+
+// How far the top of a board seen from below (a shelf floor above the camera) lies above `plane`,
+// fitted to its underside: the median over the image columns of the highest point of its front
+// face, the vertical surface seen rising, depth continuous, from the underside's front edge (its
+// topmost inliers in the image). Columns whose face rises further than kMaxBoardThickness_m show
+// something else (a product flush with the edge); 0 when fewer than kMinFaceColumns tell.
+float BoardThickness(const SupportPlane& plane, const std::vector<Eigen::Vector3f>& pts,
+                     const std::vector<Eigen::Vector3f>& nrm, int w, const Eigen::Vector3f& up) {
+  constexpr float kMaxBoardThickness_m = 0.05f;
+  constexpr float kFaceCos = 0.5f;  // a normal this far from up (60 degrees) is on the front face
+  constexpr size_t kMinFaceColumns = 8;
+  std::vector<int> top(w, -1);
+  for (int32_t i : plane.inlier_pixels) {
+    if (top[i % w] < 0) top[i % w] = i / w;  // ascending: the first of a column is its topmost
+  }
+  auto on_face = [&](size_t i) { return std::abs(nrm[i].dot(up)) < kFaceCos; };  // NaN: false
+  std::vector<float> rises;
+  for (int x = 0; x < w; ++x) {
+    if (top[x] < 0) continue;
+    size_t i = static_cast<size_t>(top[x]) * w + x;
+    bool face = on_face(i);
+    float rise = face ? plane.HeightOf(pts[i]) : 0.f;
+    for (int y = top[x] - 1; y >= 0; --y) {
+      const size_t j = static_cast<size_t>(y) * w + x;
+      if (!OrganizedCloud::Valid(pts[j]) || !on_face(j) || !Continuous(pts[i], pts[j])) break;
+      rise = std::max(rise, plane.HeightOf(pts[j]));
+      face = true;
+      i = j;
+    }
+    if (face && rise > 0.f && rise <= kMaxBoardThickness_m) rises.push_back(rise);
+  }
+  if (rises.size() < kMinFaceColumns) return 0.f;
+  const auto middle = rises.begin() + static_cast<std::ptrdiff_t>(rises.size() / 2);
+  std::nth_element(rises.begin(), middle, rises.end());
+  return *middle;
+}
+
 }  // namespace
 
 const AnnotatorDescriptor& SupportPlanesAnnotator::Descriptor() {
@@ -349,6 +391,17 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     result->up_C = candidates.front().normal_C;
   }
   const Eigen::Vector3f up = result->up_C;
+  // Floors above the camera show their underside (facing down) and their front edge, not their
+  // top: the shelf's top floor seen from a robot's camera. Objects standing on one are seen above
+  // its front edge; without it they would stand on the floor below, far under their lowest point.
+  // Such a plane is found among the samples facing down, above the camera, and raised to the
+  // board's top (BoardThickness) once its inliers are known.
+  const size_t from_above = candidates.size();
+  for (PlaneFit fit : FindCandidates(samples, -up, cos_tilt, max_planes_)) {
+    fit.normal_C = -fit.normal_C;
+    fit.offset_m = -fit.offset_m;
+    if (up.dot(fit.centroid_C) > 0.f) candidates.push_back(fit);
+  }
 
   if (context.ShouldStop()) return Cancelled("SupportPlanes: told to stop");
 
@@ -405,6 +458,11 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     const int y = std::min(h - 1, (c / gw) * step + step / 2);
     return pts[static_cast<size_t>(y) * w + x];
   };
+  auto cell_normal = [&](int c) -> const Eigen::Vector3f& {
+    const int x = std::min(w - 1, (c % gw) * step + step / 2);
+    const int y = std::min(h - 1, (c / gw) * step + step / 2);
+    return nrm[static_cast<size_t>(y) * w + x];
+  };
   if (JoinNearbyFragments(candidates, samples, 2.f * static_cast<float>(inlier_distance_m_),
                           cell_label, cell_point, regions, region_cells)) {
     for (auto& cells : region_cells) cells.clear();
@@ -414,13 +472,22 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   std::vector<int> support_of_root(gw * gh, -1);
   std::vector<SupportPlane> planes;
+  std::vector<char> seen_from_below;  // per plane: fitted to an underside
   for (int root = 0; root < gw * gh; ++root) {
     const auto& cells = region_cells[root];
     if (cells.size() < kMinSamples) continue;
     std::vector<Eigen::Vector3f> members;
     members.reserve(cells.size());
     for (int c : cells) members.push_back(cell_point(c));
-    const PlaneFit fit = FitPlane(members, up);
+    // An underside is fitted to its samples facing down: within the inlier distance of it lies the
+    // board's front face, which tilts the fit (2 degrees on the shelf's top floor, 4 cm of level a
+    // metre off) and is no part of the underside.
+    const bool underside = static_cast<size_t>(cell_label[root]) >= from_above;
+    std::vector<Eigen::Vector3f> facing_down;
+    for (size_t k = 0; underside && k < cells.size(); ++k) {
+      if (cell_normal(cells[k]).dot(up) < -cos_tilt) facing_down.push_back(members[k]);
+    }
+    const PlaneFit fit = FitPlane(facing_down.size() >= kMinSamples ? facing_down : members, up);
     if (fit.normal_C.dot(up) < cos_tilt) continue;
     SupportPlane plane;
     plane.normal_C = fit.normal_C;
@@ -441,6 +508,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     for (const auto& q : hull) plane.hull_uv_m.emplace_back(q.x, q.y);
     support_of_root[root] = static_cast<int>(planes.size());
     planes.push_back(std::move(plane));
+    seen_from_below.push_back(underside ? 1 : 0);
   }
   // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region. The
   // support of each cell and the cell of each column are looked up once, not per pixel.
@@ -462,7 +530,26 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(y * w + x));
     }
   }
+  // Undersides are raised to their boards' tops. They are no objects' tops (below them the
+  // camera sees what stands on the floor beneath, the back panel running down to it), so only the
+  // others are judged.
+  std::vector<SupportPlane> undersides;
+  size_t kept = 0;
+  for (size_t s = 0; s < planes.size(); ++s) {
+    if (seen_from_below[s]) {
+      SupportPlane& plane = planes[s];
+      const float thickness = BoardThickness(plane, pts, nrm, w, up);
+      plane.offset_m -= thickness;
+      plane.centroid_C += thickness * plane.normal_C;
+      undersides.push_back(std::move(plane));
+    } else {
+      if (kept != s) planes[kept] = std::move(planes[s]);
+      ++kept;
+    }
+  }
+  planes.resize(kept);
   DropObjectTops(pts, w, up, kMaxObjectHeight_m, planes);
+  for (auto& plane : undersides) planes.push_back(std::move(plane));
   std::sort(planes.begin(), planes.end(), [](const SupportPlane& a, const SupportPlane& b) {
     return a.inlier_pixels.size() > b.inlier_pixels.size();
   });

@@ -14,6 +14,10 @@ namespace sherlock {
 /// Candidate planes are peaks of the height histogram of up-facing points, refined by a
 /// least-squares fit; each connected image region of a plane's inliers of at least `min_area_m2`
 /// becomes one support. Vertical surfaces never become supports, whatever their size.
+/// A floor above the camera (a shelf's top floor) shows only its underside and front edge: peaks
+/// of the samples facing down, above the camera, are supports too, raised from the underside to
+/// the board's top (the top of its front face, seen rising from the underside's front edge). Their
+/// inliers face down; OrganizedClusters tells them by that.
 ///
 /// Inputs: views cloud, normals. Outputs: view planes. Thread-safety: Process() is reentrant.
 class SupportPlanesAnnotator final : public Annotator {
