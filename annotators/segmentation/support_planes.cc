@@ -504,7 +504,17 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
       uv.emplace_back(q.x(), q.y());
     }
     const std::vector<cv::Point2f> hull = ConvexHullOf(uv);
-    if (cv::contourArea(hull) < min_area_m2_) continue;
+    // The area is that of the surface facing up (down, for an underside): the inliers are pixels
+    // near the plane, and vertical surfaces crossing its height lie there too. The breakfast
+    // counter's three drawer handles, tops at z 0.75 and 2 cm deep, with the drawer fronts' strip
+    // 3.5 cm behind them had a hull of 0.04 m^2 (the threshold) on some seeds, and the fronts'
+    // strip above it became two "objects" standing on it.
+    std::vector<cv::Point2f> facing_uv;
+    for (size_t k = 0; k < cells.size(); ++k) {
+      const float along = cell_normal(cells[k]).dot(up);
+      if (underside ? along < -cos_tilt : along > cos_tilt) facing_uv.push_back(uv[k]);
+    }
+    if (facing_uv.size() < 3 || cv::contourArea(ConvexHullOf(facing_uv)) < min_area_m2_) continue;
     for (const auto& q : hull) plane.hull_uv_m.emplace_back(q.x, q.y);
     support_of_root[root] = static_cast<int>(planes.size());
     planes.push_back(std::move(plane));

@@ -1,6 +1,5 @@
-// Supports and support assignment on the built-in supermarket shelf (engine/scene), tuning seeds
-// only: the shelf's top floor (z 1.30) is above the camera (z 1.1), so only its underside and front
-// edge are seen, and the products on it are seen above that edge.
+// Supports and support assignment on the built-in synthetic scenes (engine/scene), tuning seeds
+// only.
 
 #include <gtest/gtest.h>
 
@@ -27,11 +26,13 @@ Result<Pipeline> ContinuousPipeline() {
   return Pipeline::Build(BuiltinRegistry(), *spec);
 }
 
-// The pasta boxes on the top floor stood on the floor below (z 0.9), 40 cm under their lowest
-// point: pasta#0, of which the camera sees the lowest 3 cm above the top floor's front edge, came
-// out 0.43 m tall and "big". The top floor is a support (its underside raised to the board's top,
-// seen as the top of its front face), and what is seen above it, over it, stands on it.
-TEST(ShelfSupport, ProductsOnAFloorAboveTheCameraStandOnIt) {
+// The shelf's top floor (z 1.30) is above the camera (z 1.1), so only its underside and front edge
+// are seen, and the products on it are seen above that edge. The pasta boxes on the top floor stood
+// on the floor below (z 0.9), 40 cm under their lowest point: pasta#0, of which the camera sees the
+// lowest 3 cm above the top floor's front edge, came out 0.43 m tall and "big". The top floor is a
+// support (its underside raised to the board's top, seen as the top of its front face), and what is
+// seen above it, over it, stands on it.
+TEST(SyntheticSupports, ProductsOnAFloorAboveTheCameraStandOnIt) {
   auto pipeline = ContinuousPipeline();
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   auto scene = LoadBuiltinScene("supermarket-shelf");
@@ -76,6 +77,42 @@ TEST(ShelfSupport, ProductsOnAFloorAboveTheCameraStandOnIt) {
   Executor executor;
   auto report = EvaluateSynthetic(
       *pipeline, executor, {"supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
+      VisibilityRule{}, inspect);
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_EQ(frames, 3);
+}
+
+// The breakfast counter's drawer handles (tops at z 0.75, 2 cm deep, 12 cm wide) are no support.
+// Their tops and the strip of the drawer fronts 3.5 cm behind them, within the inlier distance of
+// the handles' plane, had a hull of 0.041 m^2 (min_area_m2 0.04) on seed 103 (and 110, 9002, where
+// the fronts' strip above it came out as two "furniture" hypotheses); the handles' tops alone
+// cover 0.010. Only the counter top is in view as a support.
+TEST(SyntheticSupports, DrawerHandlesAreNoSupport) {
+  auto scene = LoadBuiltinScene("breakfast");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  auto spec =
+      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  int frames = 0;
+  auto inspect = [&](const std::string&, uint64_t seed, const Cas& cas) {
+    ++frames;
+    const auto planes = cas.View<SupportPlanes>(kPlanesView);
+    ASSERT_NE(planes, nullptr);
+    ASSERT_TRUE(cas.frame().X_WC.has_value());
+    const Eigen::Isometry3f X_WC = cas.frame().X_WC->cast<float>();
+    ASSERT_GE(planes->planes.size(), 1u);
+    for (const SupportPlane& plane : planes->planes) {
+      EXPECT_NEAR((X_WC * plane.centroid_C).z(), 0.85, 0.02)
+          << "seed " << seed << ": a support of " << plane.inlier_pixels.size()
+          << " px that is not the counter top";
+    }
+  };
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"breakfast"},
       std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
       VisibilityRule{}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
