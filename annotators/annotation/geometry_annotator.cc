@@ -198,11 +198,15 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
     SemanticSize size;
     size.source = "Geometry";
     size.size = SizeOf(geometry.extent_m.maxCoeff());
+    size.scores[size.size] = 1.0;
     // A hidden top makes the height a lower bound: the size may be a class larger than it says
-    // (never smaller), which the belief state's fusion weighs against a view of the whole thing.
+    // (never smaller). The matcher sees both words; the belief state's fusion weighs the vote
+    // less than that of a view of the whole thing.
     if (size.size != "big" &&
         TopOccluded(hyp.pixels(), *cloud, cas.frame().intrinsics, z_C, level + top)) {
       size.confidence = kTopOccludedConfidence;
+      size.scores[size.size] = kTopOccludedConfidence;
+      size.scores[size.size == "small" ? "medium" : "big"] = 1.0 - kTopOccludedConfidence;
     }
     hyp.Add(std::move(geometry));
     hyp.Add(std::move(pose));

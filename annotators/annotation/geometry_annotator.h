@@ -21,7 +21,8 @@ namespace sherlock {
 /// 0.12 m, medium below 0.26 m, big otherwise (the thresholds of the synthetic scenes).
 /// When something nearer than the hypothesis, or the frame's edge, hides its top (a product in a
 /// shelf's back row under the floor above, a box above the camera's view; TopOccluded), the
-/// height is a lower bound, and a size below big gets confidence kTopOccludedConfidence.
+/// height is a lower bound: a size below big gets confidence kTopOccludedConfidence, and its
+/// scores share the rest with the next bigger word.
 ///
 /// Inputs: views cloud, normals, planes; Cluster. Outputs: Geometry, Pose, SemanticSize.
 /// Thread-safety: Process() is reentrant.

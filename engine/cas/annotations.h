@@ -59,7 +59,10 @@ struct Geometry final : AnnotationOf<Geometry> {
 struct SemanticSize final : AnnotationOf<SemanticSize> {
   static constexpr std::string_view kTypeName = "SemanticSize";
   std::string size;
-  FieldList Fields() const override { return {{"size", size}}; }
+  // size word -> share in [0, 1], summing to 1: one word, or more when the measurement allows
+  // them (a hidden top makes the height a lower bound: the word and the next bigger one)
+  std::map<std::string, double> scores;
+  FieldList Fields() const override { return {{"size", size}, {"scores", scores}}; }
 };
 
 /// 6-DoF pose of the object: in the camera frame, and in the world frame when the camera pose is

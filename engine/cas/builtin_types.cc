@@ -59,8 +59,10 @@ void RegisterBuiltinTypes(TypeSystem& types) {
                              {"extent", "vector", "m", "full box size"},
                              {"volume", "number", "m^3", "box volume"},
                              {"height", "number", "m", "top above the support"}}});
-  types.RegisterAnnotation(
-      {"SemanticSize", "size class: small, medium or big", {{"size", "string", "", "size word"}}});
+  types.RegisterAnnotation({"SemanticSize",
+                            "size class: small, medium or big",
+                            {{"size", "string", "", "size word"},
+                             {"scores", "distribution", "", "size word -> share"}}});
   types.RegisterAnnotation({"Pose",
                             "6-DoF pose",
                             {{"camera", "vector", "m", "x y z qx qy qz qw in the camera frame"},

@@ -34,7 +34,7 @@ std::vector<CandidateObject> CandidatesFromCas(const Cas& cas) {
       c.symbols["shape"] = Ranked(shape->scores, shape->shape, shape->confidence);
     }
     if (const auto* size = h.Get<SemanticSize>()) {
-      c.symbols["size"] = {{size->size, size->confidence}};
+      c.symbols["size"] = Ranked(size->scores, size->size, size->confidence);
     }
     if (const auto* cls = h.Get<Classification>()) {
       c.class_name = cls->class_name;

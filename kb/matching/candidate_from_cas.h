@@ -8,7 +8,7 @@
 namespace sherlock::kb {
 
 /// The hypotheses of `cas` as candidate objects, ids "h<hypothesis id>": SemanticColor shares
-/// as color, Shape scores as shape, SemanticSize as size, Classification as the class,
+/// as color, Shape scores as shape, SemanticSize scores as size, Classification as the class,
 /// Geometry's box as width/depth/height (m) and volume (m^3), Pose in the world (through the
 /// frame's camera pose when the annotator gave none), Location as the region.
 /// Thread-safety: reads `cas` only.

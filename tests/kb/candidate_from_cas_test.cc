@@ -110,6 +110,25 @@ TEST(CandidatesFromCasTest, APoseAnnotationWinsOverTheBoxAndNeedsNoCameraPoseInT
   EXPECT_TRUE(candidates[1].class_name.empty());
 }
 
+// Geometry's size of a hypothesis whose top is hidden is a lower bound: its word first, the next
+// bigger one with the rest of the share, so that a query for the bigger size still finds it.
+TEST(CandidatesFromCasTest, ASizeWithScoresGivesTheMatcherEveryWord) {
+  Cas cas(FrameLookingDown(true));
+  Hypothesis& h = cas.AddHypothesis({1});
+  SemanticSize size;
+  size.size = "medium";
+  size.scores = {{"big", 0.5}, {"medium", 0.5}};
+  size.confidence = 0.5;
+  h.Add(size);
+  const auto candidates = CandidatesFromCas(cas);
+  ASSERT_EQ(candidates.size(), 1u);
+  const auto& sizes = candidates[0].symbols.at("size");
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(sizes[0].value, "medium");
+  EXPECT_EQ(sizes[1].value, "big");
+  EXPECT_DOUBLE_EQ(sizes[1].confidence, 0.5);
+}
+
 TEST(CandidatesFromCasTest, ABareColourWordWithoutSharesStillCounts) {
   Cas cas(FrameLookingDown(true));
   SemanticColor color;
