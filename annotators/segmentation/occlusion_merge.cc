@@ -185,6 +185,94 @@ bool SeenWithin(const ClusterPart& a, const ClusterPart& b) {
   return shared >= kWithinShare * static_cast<float>(narrower);
 }
 
+// What a part showed before AbsorbNearbyFragments gave it any fragment: its image columns and its
+// farthest depth. A part that takes in pieces one after another is judged against its own outline,
+// not the pieces': the can beside a deeper facing took the tops of that facing's cans one by one,
+// each widening it towards the next.
+struct Outline {
+  std::pair<int, int> columns{0, -1};
+  float back_z_m = 0.f;  // the farthest point's depth, camera frame
+};
+
+Outline OutlineOf(const OrganizedCloud& cloud, const ClusterPart& part) {
+  Outline outline;
+  outline.columns = ColumnSpan(part);
+  outline.back_z_m = -std::numeric_limits<float>::infinity();
+  for (int32_t i : part.pixels)
+    outline.back_z_m = std::max(outline.back_z_m, cloud.points_C[i].z());
+  return outline;
+}
+
+// Whether `fragment` is seen past a nearer surface that is not `host`'s: on at least half of its
+// rows, the first pixel with depth left or right of it (within 2 px) is kInFrontMargin_m nearer
+// than the fragment's edge there and held by no part of `host`. A neighbouring product seen
+// between the front product of its own facing and the part is (a can of the deeper facing beside
+// a can), a mug's handle is not (beside it lie the mug and what is behind them both).
+// `holder[p]` is the part now holding the pixels part p came with; `owner` the part each pixel
+// came with (-1 for none). REQUIRES: the fragment's row extents are fresh.
+bool SeenPastANearerSurface(const OrganizedCloud& cloud, const ClusterPart& fragment, int host,
+                            const std::vector<int32_t>& owner, const std::vector<int>& holder) {
+  constexpr int kLook = 2;
+  auto nearer_beside = [&](int x_edge, int y, int step) {
+    const Eigen::Vector3f& edge = cloud.at(x_edge, y);
+    for (int k = 1; k <= kLook; ++k) {
+      const int x = x_edge + step * k;
+      if (x < 0 || x >= cloud.width) return false;
+      const Eigen::Vector3f& p = cloud.at(x, y);
+      if (!OrganizedCloud::Valid(p)) continue;
+      const int32_t o = owner[static_cast<size_t>(y) * cloud.width + x];
+      if (o >= 0 && holder[o] == host) return false;
+      return p.z() < edge.z() - kInFrontMargin_m;
+    }
+    return false;
+  };
+  int rows = 0, occluded = 0;
+  for (int r = fragment.row_min; r <= fragment.row_max; ++r) {
+    const int lo = fragment.min_x[r - fragment.row_min], hi = fragment.max_x[r - fragment.row_min];
+    if (lo < 0) continue;
+    ++rows;
+    if (nearer_beside(lo, r, -1) || nearer_beside(hi, r, +1)) ++occluded;
+  }
+  return rows > 0 && 2 * occluded >= rows;
+}
+
+// A fragment is no piece of `host` when it lies beside it, its columns less than half within the
+// host's, and is seen past a nearer surface, or when more than half of it lies beyond the host's
+// farthest point by kBeyondHost_m. A cup's inside, 3 radii from the visible front's footprint
+// centre, lies within the cup's columns and nearer than its rim's back; a mug's handle lies beside
+// it in the open. On the shelf a can's hypothesis held the cans of the deeper facing beside it,
+// seen between their own front can and the can, and the front can of a row the tops of those
+// behind it (beyond its back): their footprints, 3 radii off, made the can's "box".
+constexpr float kMinColumnShare = 0.5f;
+constexpr float kBeyondHost_m = 0.01f;
+constexpr float kMaxBeyondShare = 0.5f;
+// The test is asked of hosts of a product's width: footprints of RMS radius below this (a can's 2
+// cm, a cup's 2.4, a detergent bottle's 3 to 4.5, a tea box's 3.7). Wider parts, a shelf separator
+// seen along its length (6 to 14 cm) or a piece of a panel, gather the pieces of the separators and
+// panels beside them as before and are dropped with them as furniture: asked of them too, each of
+// four separators stayed apart and was an extra hypothesis on the tuning seeds (4 cm to 6 cm give
+// the same figures there).
+constexpr float kMaxPieceHostRadius_m = 0.05f;
+
+bool SeenAsPieceOf(const OrganizedCloud& cloud, const ClusterPart& fragment,
+                   const Outline& fragment_outline, const ClusterPart& host_part, int host,
+                   const Outline& host_outline, const std::vector<int32_t>& owner,
+                   const std::vector<int>& holder) {
+  if (host_part.footprint_radius_m >= kMaxPieceHostRadius_m) return true;
+  const auto [f_lo, f_hi] = fragment_outline.columns;
+  const auto [h_lo, h_hi] = host_outline.columns;
+  const int shared = std::min(f_hi, h_hi) - std::max(f_lo, h_lo) + 1;
+  if (shared < kMinColumnShare * static_cast<float>(f_hi - f_lo + 1) &&
+      SeenPastANearerSurface(cloud, fragment, host, owner, holder)) {
+    return false;
+  }
+  size_t beyond = 0;
+  for (int32_t i : fragment.pixels) {
+    if (cloud.points_C[i].z() > host_outline.back_z_m + kBeyondHost_m) ++beyond;
+  }
+  return beyond <= kMaxBeyondShare * static_cast<float>(fragment.pixels.size());
+}
+
 }  // namespace
 
 void ComputePartStats(const OrganizedCloud& cloud, const RgbImage* rgb,
@@ -415,9 +503,19 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
     return parts[a].pixels.size() < parts[b].pixels.size();
   });
   StaleStats stale(parts.size());
+  std::vector<Outline> outlines;
+  outlines.reserve(parts.size());
+  for (const ClusterPart& part : parts) outlines.push_back(OutlineOf(cloud, part));
+  std::vector<int32_t> owner(cloud.points_C.size(), -1);
+  for (size_t p = 0; p < parts.size(); ++p) {
+    for (int32_t i : parts[p].pixels) owner[i] = static_cast<int32_t>(p);
+  }
+  std::vector<int> holder(parts.size());
+  for (size_t p = 0; p < parts.size(); ++p) holder[p] = static_cast<int>(p);
   for (size_t f : order) {
     ClusterPart& fragment = parts[f];
     if (fragment.pixels.empty() || fragment.pixels.size() >= fragment_points) continue;
+    stale.RefreshIfStale(cloud, parts, f);  // SeenAsPieceOf reads its row extents
     int best = -1;
     float best_distance = 1e9f;
     for (size_t p = 0; p < parts.size(); ++p) {
@@ -445,14 +543,19 @@ void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
       const bool tiny = 4 * fragment.pixels.size() < fragment_points;
       if (!crown && chroma > (tiny ? kTinyChromaAgreement : kChromaAgreement)) continue;
       const float distance = (big.footprint_uv_m - fragment.footprint_uv_m).norm();
-      if (distance < 2.f * big.footprint_radius_m + kReach_m && distance < best_distance) {
-        best = static_cast<int>(p);
-        best_distance = distance;
+      if (distance >= 2.f * big.footprint_radius_m + kReach_m || distance >= best_distance)
+        continue;
+      // Last, as it reads every pixel of the fragment.
+      if (!crown && !SeenAsPieceOf(cloud, fragment, outlines[f], big, static_cast<int>(p),
+                                   outlines[p], owner, holder)) {
+        continue;
       }
+      best = static_cast<int>(p);
+      best_distance = distance;
     }
     if (best < 0) continue;
-    stale.RefreshIfStale(cloud, parts, f);
     ClusterPart& big = parts[best];
+    for (int& h : holder) h = h == static_cast<int>(f) ? best : h;
     big.pixels.insert(big.pixels.end(), fragment.pixels.begin(), fragment.pixels.end());
     big.top_height_m = std::max(big.top_height_m, fragment.top_height_m);
     big.bottom_height_m = std::min(big.bottom_height_m, fragment.bottom_height_m);

@@ -47,8 +47,12 @@ namespace {
 // heights from the support's level around the object (794b267) size is 0.783. Session 9: size is
 // scored only for objects whose top is in view (VisibilityRule; 15 of the 92 matched held-out
 // objects are not, detergent bottles in the back rows under the floor above and the top floor's
-// pasta cut by the frame's edge): 0.922, floor 0.92.
-constexpr double kRecallFloor = 0.95, kPrecisionFloor = 0.90, kShapeFloor = 0.94, kSizeFloor = 0.92;
+// pasta cut by the frame's edge): 0.922, floor 0.92. A fragment beside a can and seen past a
+// nearer surface, or beyond its back, is no piece of it (the other cans of a shelf's deeper facing
+// and of its row): recall 0.958 -> 0.979 (can#1 found on seeds 9002 and 9003), precision 0.929 ->
+// 0.922 (a detergent bottle's row-behind piece left on its own on 9002), shape 0.946 -> 0.989,
+// size 0.922 -> 0.924: floors 0.97 for recall, 0.98 for shape.
+constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.98, kSizeFloor = 0.92;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
@@ -128,6 +132,62 @@ TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
   ASSERT_TRUE(report.ok()) << report.status();
   const int cans = ExpectFoundAll(*report, "can#");
   EXPECT_GE(cans, 18) << "fewer front cans counted than the scene shows";
+}
+
+// A can's hypothesis holds that can, not the cans beside or behind it: the facings on the shelf's
+// third floor hold rows of different depth, and the cans of a deeper facing are seen beside a can,
+// between it and their own front can, and the tops of those behind a can over it. Joined to it as
+// fragments (their footprint centres within twice its radius and 5 cm), they made can#1 and can#4
+// "box" on every seed: can#1's hypothesis on seed 101 held 662 px of three other cans beside its
+// own 781. A fragment beside a product's part and seen past a nearer surface, or lying beyond the
+// part's back, is no piece of it now (AbsorbNearbyFragments). Tuning seeds only.
+TEST(SyntheticScenes, AShelfCansHypothesisHoldsNoOtherCans) {
+  auto pipeline = ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  auto scene = LoadBuiltinScene("supermarket-shelf");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  std::map<uint16_t, std::string> cans;  // label -> id, every can of every row
+  for (const SceneObject& o : scene->objects) {
+    if (o.class_name == "Can") cans[o.label] = o.id;
+  }
+  int front_cans = 0;
+  auto inspect = [&](const std::string&, uint64_t seed, const Cas& cas) {
+    const LabelImage& labels = cas.frame().ground_truth->labels;
+    for (const Hypothesis& hyp : cas.hypotheses()) {
+      std::map<uint16_t, size_t> held;
+      for (int32_t i : hyp.pixels()) {
+        if (cans.count(labels.data()[i]) > 0) ++held[labels.data()[i]];
+      }
+      if (held.empty()) continue;
+      const auto most =
+          std::max_element(held.begin(), held.end(),
+                           [](const auto& a, const auto& b) { return a.second < b.second; });
+      const std::string& id = cans[most->first];
+      if (id.find('/') != std::string::npos || 2 * most->second < hyp.pixels().size()) continue;
+      ++front_cans;
+      size_t others = 0;
+      for (const auto& [label, n] : held) others += label == most->first ? 0 : n;
+      // Now at most 1.6% (can#7 on seed 103 holds 15 px of the can behind it, of 931); before, up
+      // to 45% (can#1 on seed 103: 673 of 1467 px).
+      EXPECT_LT(static_cast<double>(others), 0.05 * static_cast<double>(hyp.pixels().size()))
+          << "seed " << seed << ": " << id << "'s hypothesis of " << hyp.pixels().size()
+          << " px holds " << others << " px of other cans";
+    }
+  };
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
+      VisibilityRule{}, inspect);
+  ASSERT_TRUE(report.ok()) << report.status();
+  EXPECT_GE(front_cans, 18);
+  int cans_found = 0;
+  for (const SyntheticObjectResult& o : report->objects) {
+    if (o.id.rfind("can#", 0) != 0 || !o.found) continue;
+    ++cans_found;
+    EXPECT_EQ(o.shape, "round") << "seed " << o.seed << ": " << o.id;
+  }
+  EXPECT_GE(cans_found, 18);
 }
 
 // A shelf's product separators are thin grey plates running from the floor's front edge to its
