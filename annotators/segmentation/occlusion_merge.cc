@@ -154,8 +154,15 @@ constexpr float kMinCrownWidth = 0.25f;
 // a box's top edge (3 mm, which made a tea box 5 mm too tall).
 constexpr float kMinCrownHeight_m = 0.015f;
 
+// ... and it may begin this much below `lower`'s top: the neck's lowest pixels lie on the
+// shoulder's slope, above the depth jump, while the body's highest lie on the shoulder too. Loose
+// necks began 1.0 and 1.1 cm below their bodies' tops (detergent#5 and #2, seed 105) and stayed
+// extra hypotheses; 2 to 4 cm give the same figures on the tuning seeds, 1.5 cm fewer right sizes.
+constexpr float kCrownOverlap_m = 0.02f;
+
 bool Crowns(const ClusterPart& upper, const ClusterPart& lower) {
-  return std::abs(upper.bottom_height_m - lower.top_height_m) <= kStackTolerance_m &&
+  return upper.bottom_height_m >= lower.top_height_m - kCrownOverlap_m &&
+         upper.bottom_height_m <= lower.top_height_m + kStackTolerance_m &&
          upper.top_height_m - upper.bottom_height_m >= kMinCrownHeight_m &&
          upper.footprint_radius_m < kCrownWidth * lower.footprint_radius_m &&
          upper.footprint_radius_m > kMinCrownWidth * lower.footprint_radius_m &&

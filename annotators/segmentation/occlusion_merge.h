@@ -64,16 +64,16 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
 /// covers most of the fragment's, and whose chromaticity agrees: a mug's handle, cut off by the
 /// depth jump through it, but not a cup beside a plate. A fragment below a quarter of
 /// `fragment_points` may differ more in chromaticity, but not as far as a shelf's grey separator
-/// from the red can beside it. A fragment that crowns the part (begins at its top, narrower but
-/// no narrower than a quarter of it, centred over its footprint: a bottle's neck and cap above the
-/// depth jump at its shoulder) joins it whatever its height range and colour. Any other fragment
-/// joins a part of a product's width (footprint RMS radius below 5 cm) only when it is seen as a
-/// piece of it, judged against the part as it was before this step: not beside it (its image
-/// columns less than half within the part's) and seen past a nearer surface of something else on
-/// half of its rows, the can of a deeper shelf facing seen between its own front can and the can,
-/// and not more than half of it over 1 cm beyond the part's farthest point, the tops of the cans
-/// behind a can in its row. A cup's inside (within its columns, nearer than its rim's back) and a
-/// mug's handle (beside it in the open) still join.
+/// from the red can beside it. A fragment that crowns the part (begins at its top or up to 2 cm
+/// below it, on its shoulder, narrower but no narrower than a quarter of it, centred over its
+/// footprint: a bottle's neck and cap above the depth jump at its shoulder) joins it whatever its
+/// height range and colour. Any other fragment joins a part of a product's width (footprint RMS
+/// radius below 5 cm) only when it is seen as a piece of it, judged against the part as it was
+/// before this step: not beside it (its image columns less than half within the part's) and seen
+/// past a nearer surface of something else on half of its rows, the can of a deeper shelf facing
+/// seen between its own front can and the can, and not more than half of it over 1 cm beyond the
+/// part's farthest point, the tops of the cans behind a can in its row. A cup's inside (within its
+/// columns, nearer than its rim's back) and a mug's handle (beside it in the open) still join.
 void AbsorbNearbyFragments(const OrganizedCloud& cloud, size_t fragment_points,
                            std::vector<ClusterPart>& parts);
 

@@ -51,8 +51,10 @@ namespace {
 // nearer surface, or beyond its back, is no piece of it (the other cans of a shelf's deeper facing
 // and of its row): recall 0.958 -> 0.979 (can#1 found on seeds 9002 and 9003), precision 0.929 ->
 // 0.922 (a detergent bottle's row-behind piece left on its own on 9002), shape 0.946 -> 0.989,
-// size 0.922 -> 0.924: floors 0.97 for recall, 0.98 for shape.
-constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.98, kSizeFloor = 0.92;
+// size 0.922 -> 0.924: floors 0.97 for recall, 0.98 for shape. A bottle's neck beginning on its
+// shoulder, up to 2 cm below the body's top, crowns it: precision 0.922 -> 0.940 and size 0.924 ->
+// 0.949 (the necks of detergent#2 and #5 on 9002 no longer on their own): floor 0.94 for size.
+constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.98, kSizeFloor = 0.94;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
@@ -284,6 +286,33 @@ TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
   EXPECT_EQ(detergents, 21);
   // 17 before; those left out lose pixels of their necks to the shelf floor above them.
   EXPECT_GE(whole_detergents, 18);
+}
+
+// A bottle's neck is cut from its body by the depth jump at its shoulder, and its lowest pixels lie
+// on the shoulder's slope, below the body's highest: the neck begins up to 1.1 cm below the body's
+// top. Taken for a crown only when it began within 8 mm of it, detergent#0's neck stayed apart on
+// seed 102 (its bottle came out medium, 20 cm, instead of big) and loose necks were extra
+// hypotheses on seeds 105, 108 and 9002. Each front bottle whose top is in view is its whole
+// height now. Tuning seeds only.
+TEST(SyntheticScenes, ADetergentBottlesNeckJoinsItAboveItsShoulder) {
+  auto pipeline = ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  auto report = EvaluateSynthetic(
+      *pipeline, executor, {"supermarket-shelf"},
+      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  ASSERT_TRUE(report.ok()) << report.status();
+  int bottles = 0;
+  for (const SyntheticObjectResult& o : report->objects) {
+    if (o.id.rfind("detergent#", 0) != 0 || !o.found || !o.top_in_view) continue;
+    ++bottles;
+    EXPECT_EQ(o.size, o.want_size) << "seed " << o.seed << ": " << o.id;
+  }
+  EXPECT_GE(bottles, 5) << "fewer front bottles with their top in view than the scene shows";
+  for (const SyntheticExtraHypothesis& e : report->extras) {
+    EXPECT_EQ(e.shows.rfind("detergent", 0), std::string::npos)
+        << "seed " << e.seed << ": a piece of a bottle on its own, " << e.pixels << " px";
+  }
 }
 
 // The cereal boxes on the shelf's second floor stand in rows pushed to the back: the floor is seen
