@@ -32,9 +32,26 @@ bool Circle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vec
 // circle on the short arc a cylinder shows from the front.
 constexpr float kCornerToleranceDeg = 25.f;
 
-size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used, float inlier,
-                int iterations, std::mt19937& rng, const Eigen::Vector2f* across,
-                Eigen::Vector2f& normal) {
+// With normals, a point counts for a line only when its own normal (projected onto the support)
+// is within kLineNormalDeg of the line's: a box face's points share its normal, while the points
+// of a cylinder's arc that lie near a chord turn through the arc's whole angle. A point counts
+// for a circle only when its normal is within kCircleNormalDeg of the radius through it.
+constexpr float kLineNormalDeg = 20.f;
+constexpr float kCircleNormalDeg = 30.f;
+
+float CosOfDeg(float deg) { return std::cos(deg * static_cast<float>(M_PI) / 180.f); }
+
+// Whether point k's normal agrees with direction `d` (unit), either way round; always true
+// without normals.
+bool Agrees(const std::vector<Eigen::Vector2f>& normals, size_t k, const Eigen::Vector2f& d,
+            float min_cos) {
+  return normals.empty() || std::abs(normals[k].dot(d)) >= min_cos;
+}
+
+size_t BestLine(const std::vector<Eigen::Vector2f>& uv, const std::vector<Eigen::Vector2f>& normals,
+                std::vector<char>& used, float inlier, int iterations, std::mt19937& rng,
+                const Eigen::Vector2f* across, Eigen::Vector2f& normal) {
+  static const float kMinNormalCos = CosOfDeg(kLineNormalDeg);
   static const float kMaxCos = std::sin(kCornerToleranceDeg * static_cast<float>(M_PI) / 180.f);
   std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
   size_t best = 0;
@@ -48,12 +65,18 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used,
     if (across != nullptr && std::abs(n.dot(*across)) > kMaxCos) continue;
     size_t count = 0;
     for (size_t k = 0; k < uv.size(); ++k) {
-      count += (!used[k] && std::abs(n.dot(uv[k] - uv[i])) < inlier) ? 1 : 0;
+      count += (!used[k] && std::abs(n.dot(uv[k] - uv[i])) < inlier &&
+                Agrees(normals, k, n, kMinNormalCos))
+                   ? 1
+                   : 0;
     }
     if (count > best) best = count, best_p = uv[i], best_n = n;
   }
   for (size_t k = 0; k < uv.size() && best > 0; ++k) {
-    if (!used[k] && std::abs(best_n.dot(uv[k] - best_p)) < inlier) used[k] = 1;
+    if (!used[k] && std::abs(best_n.dot(uv[k] - best_p)) < inlier &&
+        Agrees(normals, k, best_n, kMinNormalCos)) {
+      used[k] = 1;
+    }
   }
   normal = best_n;
   return best;
@@ -62,9 +85,11 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, std::vector<char>& used,
 }  // namespace
 
 ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vector2f>& uv,
+                                                   const std::vector<Eigen::Vector2f>& normals,
                                                    double inlier_m, int iterations, unsigned seed) {
+  static const float kMinRadialCos = CosOfDeg(kCircleNormalDeg);
   Fits fits;
-  if (uv.size() < 10) return fits;
+  if (uv.size() < 10 || (!normals.empty() && normals.size() != uv.size())) return fits;
   std::mt19937 rng(seed);
   std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
   const float inlier = static_cast<float>(inlier_m);
@@ -75,16 +100,23 @@ ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vect
     if (!Circle(uv[pick(rng)], uv[pick(rng)], uv[pick(rng)], center, radius)) continue;
     if (radius < 0.01f || radius > 0.3f) continue;
     size_t count = 0;
-    for (const auto& p : uv) count += std::abs((p - center).norm() - radius) < inlier ? 1 : 0;
+    for (size_t k = 0; k < uv.size(); ++k) {
+      const Eigen::Vector2f r = uv[k] - center;
+      const float d = r.norm();
+      count +=
+          (std::abs(d - radius) < inlier && d > 0.f && Agrees(normals, k, r / d, kMinRadialCos))
+              ? 1
+              : 0;
+    }
     if (count > best) best = count, fits.circle_radius_m = radius;
   }
   const double n = static_cast<double>(uv.size());
   fits.circle = static_cast<double>(best) / n;
   std::vector<char> used(uv.size(), 0);
   Eigen::Vector2f first_n, second_n;
-  const size_t first = BestLine(uv, used, inlier, iterations, rng, nullptr, first_n);
+  const size_t first = BestLine(uv, normals, used, inlier, iterations, rng, nullptr, first_n);
   const size_t second =
-      first > 0 ? BestLine(uv, used, inlier, iterations, rng, &first_n, second_n) : 0;
+      first > 0 ? BestLine(uv, normals, used, inlier, iterations, rng, &first_n, second_n) : 0;
   fits.lines = static_cast<double>(first + second) / n;
   return fits;
 }
@@ -141,7 +173,7 @@ Status ShapeAnnotator::Process(Cas& cas, const RunContext& context) {
       hyp.Add(std::move(shape));
       continue;
     }
-    std::vector<Eigen::Vector2f> sides;
+    std::vector<Eigen::Vector2f> sides, side_normals;
     const size_t stride = std::max<size_t>(1, hyp.pixels().size() / (4 * kMaxPoints));
     for (size_t k = 0; k < hyp.pixels().size(); k += stride) {
       const int32_t i = hyp.pixels()[k];
@@ -151,15 +183,20 @@ Status ShapeAnnotator::Process(Cas& cas, const RunContext& context) {
         continue;
       }
       sides.push_back(plane->PlaneCoordinates(p));
+      side_normals.push_back(
+          Eigen::Vector2f(plane->axis_u_C.dot(n), plane->axis_v_C.dot(n)).normalized());
     }
     if (sides.size() > kMaxPoints) {
-      std::vector<Eigen::Vector2f> thinned;
+      std::vector<Eigen::Vector2f> thinned, thinned_normals;
       const double step = static_cast<double>(sides.size()) / kMaxPoints;
-      for (size_t k = 0; k < kMaxPoints; ++k)
+      for (size_t k = 0; k < kMaxPoints; ++k) {
         thinned.push_back(sides[static_cast<size_t>(k * step)]);
+        thinned_normals.push_back(side_normals[static_cast<size_t>(k * step)]);
+      }
       sides.swap(thinned);
+      side_normals.swap(thinned_normals);
     }
-    const Fits fits = FitPrimitives(sides, inlier_m_, iterations_, 1234u + hyp.id());
+    const Fits fits = FitPrimitives(sides, side_normals, inlier_m_, iterations_, 1234u + hyp.id());
     const bool plausible = fits.circle_radius_m < 0.75 * footprint + 0.01;
     const bool round = plausible && fits.circle > fits.lines + round_margin_;
     shape.shape = round ? "round" : "box";

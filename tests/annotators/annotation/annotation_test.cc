@@ -112,11 +112,11 @@ TEST(ShapeAnnotator, CircleExplainsAnArcAndLinesExplainAnL) {
     corner.emplace_back(i % 2 ? Eigen::Vector2f(t + noise(rng), noise(rng))
                               : Eigen::Vector2f(noise(rng), t + noise(rng)));
   }
-  const auto round = ShapeAnnotator::FitPrimitives(arc, 0.004, 100, 1);
+  const auto round = ShapeAnnotator::FitPrimitives(arc, {}, 0.004, 100, 1);
   EXPECT_GT(round.circle, 0.9);
   EXPECT_NEAR(round.circle_radius_m, 0.04, 0.005);
   EXPECT_GT(round.circle, round.lines + 0.05);
-  const auto box = ShapeAnnotator::FitPrimitives(corner, 0.004, 100, 1);
+  const auto box = ShapeAnnotator::FitPrimitives(corner, {}, 0.004, 100, 1);
   EXPECT_GT(box.lines, 0.9);
   EXPECT_GT(box.lines, box.circle);
 }
@@ -131,11 +131,49 @@ TEST(ShapeAnnotator, TheShortArcOfACanSeenFromTheFrontIsRound) {
     const float a = static_cast<float>(M_PI) * (0.25f + 0.5f * i / 200.f);  // 90 degrees
     arc.emplace_back(0.033f * std::cos(a) + noise(rng), 0.033f * std::sin(a) + noise(rng));
   }
-  const auto fits = ShapeAnnotator::FitPrimitives(arc, 0.004, 100, 1);
+  const auto fits = ShapeAnnotator::FitPrimitives(arc, {}, 0.004, 100, 1);
   EXPECT_NEAR(fits.circle_radius_m, 0.033, 0.005);
   EXPECT_GT(fits.circle, 0.95);
   // Two lines at any angle explain 0.945 of this arc; an L (a box's corner) explains far less.
   EXPECT_LT(fits.lines, 0.85);
+}
+
+// With the points' normals, a fit counts only the points whose normal agrees with it: the
+// normals of a can's arc turn with the arc, so no chord of it counts them, and the faces of a
+// box's corner keep theirs, so no circle follows both faces. The shelf's can#4 showed its front
+// arc as circle 0.73 against lines 0.72 without normals (box, by the round margin).
+TEST(ShapeAnnotator, NormalsKeepChordsOffAnArcAndCirclesOffACorner) {
+  std::mt19937 rng(13);
+  std::normal_distribution<float> noise(0.f, 0.0015f), turn(0.f, 0.1f);  // radians
+  std::vector<Eigen::Vector2f> arc, arc_normals, corner, corner_normals;
+  auto rotated = [&](Eigen::Vector2f n) {
+    const float a = turn(rng);
+    return Eigen::Vector2f(std::cos(a) * n.x() - std::sin(a) * n.y(),
+                           std::sin(a) * n.x() + std::cos(a) * n.y());
+  };
+  for (int i = 0; i < 200; ++i) {
+    const float a = static_cast<float>(M_PI) * (0.2f + 0.6f * i / 200.f);
+    const Eigen::Vector2f radial(std::cos(a), std::sin(a));
+    arc.push_back(0.033f * radial + Eigen::Vector2f(noise(rng), noise(rng)));
+    arc_normals.push_back(rotated(radial));
+    const float t = 0.1f * i / 200.f;
+    corner.push_back(i % 2 ? Eigen::Vector2f(t + noise(rng), noise(rng))
+                           : Eigen::Vector2f(noise(rng), t + noise(rng)));
+    corner_normals.push_back(
+        rotated(i % 2 ? Eigen::Vector2f(0.f, -1.f) : Eigen::Vector2f(-1.f, 0.f)));
+  }
+  const auto without = ShapeAnnotator::FitPrimitives(arc, {}, 0.004, 100, 1);
+  const auto with = ShapeAnnotator::FitPrimitives(arc, arc_normals, 0.004, 100, 1);
+  // Each line keeps only the 40 degrees of the arc's 108 whose normals face it: 0.705 of the
+  // points against 0.855 without normals; the circle keeps them all.
+  EXPECT_GT(with.circle, 0.9);
+  EXPECT_LT(with.lines, without.lines - 0.1) << without.lines;
+  EXPECT_GT(with.circle, with.lines + 0.15);
+  // A large circle still follows one face (its radius there is nearly the face's normal), never
+  // both.
+  const auto box = ShapeAnnotator::FitPrimitives(corner, corner_normals, 0.004, 100, 1);
+  EXPECT_GT(box.lines, 0.9);
+  EXPECT_LT(box.circle, 0.6);
 }
 
 TEST(GeometryAnnotator, SizeWordsFollowTheDocumentedThresholds) {

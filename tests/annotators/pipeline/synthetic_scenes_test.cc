@@ -54,7 +54,9 @@ namespace {
 // size 0.922 -> 0.924: floors 0.97 for recall, 0.98 for shape. A bottle's neck beginning on its
 // shoulder, up to 2 cm below the body's top, crowns it: precision 0.922 -> 0.940 and size 0.924 ->
 // 0.949 (the necks of detergent#2 and #5 on 9002 no longer on their own): floor 0.94 for size.
-constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.98, kSizeFloor = 0.94;
+// The Shape annotator's fits count a point only where its normal agrees with the fit: shape 0.989
+// -> 1.000 (can#4 on 9003, a short arc seen past can#3, was box): floor 0.99.
+constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.99, kSizeFloor = 0.94;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
