@@ -248,7 +248,10 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   // 2. Concave creases: pixels whose neighbours k pixels either side turn towards each other.
   const int k = std::max(1, crease_offset_px_);
   const float concavity = static_cast<float>(concavity_);
-  std::vector<char> crease(n, 0);
+  // Creases, components and labels are of candidates only: they span the candidates' pixels
+  // (index i - first_candidate).
+  const size_t span = last_candidate - first_candidate + 1;
+  std::vector<char> crease(span, 0);
   std::vector<size_t> pending;  // the crease pixels, in scan order, for step 4
   auto concave = [&](size_t a, size_t b) {
     if (support[a] < 0 || support[b] < 0) return false;
@@ -266,30 +269,37 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
       if (support[i] < 0) continue;
       if (concave(i - k, i + k) ||
           concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
-        crease[i] = 1;
+        crease[i - first_candidate] = 1;
         pending.push_back(i);
       }
     }
   }
   // 3. Connected components of the candidates off the creases.
-  UnionFind components(static_cast<int>(n));
+  UnionFind components(static_cast<int>(span));
+  const int offset = static_cast<int>(first_candidate);
   for (int y = y_first; y <= y_last; ++y) {
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
-      if (support[i] < 0 || crease[i]) continue;
-      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1] &&
+      if (support[i] < 0 || crease[i - first_candidate]) continue;
+      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1 - first_candidate] &&
           continuous(i, i + 1, 1.f)) {
-        components.Join(static_cast<int>(i), static_cast<int>(i + 1));
+        components.Join(static_cast<int>(i) - offset, static_cast<int>(i + 1) - offset);
       }
-      if (y + 1 < h && support[i + w] == support[i] && !crease[i + w] &&
+      if (y + 1 < h && support[i + w] == support[i] && !crease[i + w - first_candidate] &&
           continuous(i, i + w, 1.f)) {
-        components.Join(static_cast<int>(i), static_cast<int>(i + w));
+        components.Join(static_cast<int>(i) - offset, static_cast<int>(i + w) - offset);
       }
     }
   }
-  std::vector<int32_t> label(n, -1);
+  // label[i - first_candidate]: the root (first pixel) of pixel i's component, -1 for none.
+  std::vector<int32_t> label(span, -1);
+  auto label_at = [&](size_t i) -> int32_t {
+    return i >= first_candidate && i <= last_candidate ? label[i - first_candidate] : -1;
+  };
   for (size_t i = first_candidate; i <= last_candidate; ++i) {
-    if (support[i] >= 0 && !crease[i]) label[i] = components.Find(static_cast<int>(i));
+    if (support[i] >= 0 && !crease[i - first_candidate]) {
+      label[i - first_candidate] = components.Find(static_cast<int>(i) - offset) + offset;
+    }
   }
   // 4. Crease pixels join a continuous neighbouring component, growing inwards from both sides.
   for (int pass = 0; pass <= k + 1 && !pending.empty(); ++pass) {
@@ -301,8 +311,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
       const size_t neighbours[4] = {x > 0 ? i - 1 : i, x + 1 < w ? i + 1 : i, y > 0 ? i - w : i,
                                     y + 1 < h ? i + w : i};
       for (size_t j : neighbours) {
-        if (j != i && label[j] >= 0 && support[j] == support[i] && continuous(i, j, 1.f)) {
-          found = label[j];
+        if (j != i && label_at(j) >= 0 && support[j] == support[i] && continuous(i, j, 1.f)) {
+          found = label_at(j);
           break;
         }
       }
@@ -312,7 +322,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
         still.push_back(i);
       }
     }
-    for (const auto& [i, l] : assigned) label[i] = l;
+    for (const auto& [i, l] : assigned) label[i - first_candidate] = l;
     pending.swap(still);
   }
   if (context.ShouldStop()) return Cancelled("OrganizedClusters: told to stop");
@@ -322,7 +332,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   std::vector<int32_t> part_of_root(last_candidate - first_candidate + 1, -1);
   std::vector<ClusterPart> parts;
   for (size_t i = first_candidate; i <= last_candidate; ++i) {
-    const int32_t root = label[i];
+    const int32_t root = label[i - first_candidate];
     if (root < 0) continue;
     int32_t& part = part_of_root[static_cast<size_t>(root) - first_candidate];
     if (part < 0) {
@@ -357,21 +367,23 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   // Each part's pixels back in ascending order (merges appended them) by one scan of the frame,
   // cheaper than sorting every part.
-  // Only the span of the parts' pixels is scanned.
-  std::vector<int32_t> owner(n, -1);
+  // Only the span of the parts' pixels is scanned; owner[i - first] is the part of pixel i.
   int32_t first = static_cast<int32_t>(n), last = -1;
-  for (size_t p = 0; p < parts.size(); ++p) {
-    for (int32_t i : parts[p].pixels) {
-      owner[i] = static_cast<int32_t>(p);
+  for (const ClusterPart& part : parts) {
+    for (int32_t i : part.pixels) {
       first = std::min(first, i);
       last = std::max(last, i);
     }
+  }
+  std::vector<int32_t> owner(last >= first ? static_cast<size_t>(last - first + 1) : 0, -1);
+  for (size_t p = 0; p < parts.size(); ++p) {
+    for (int32_t i : parts[p].pixels) owner[i - first] = static_cast<int32_t>(p);
     parts[p].pixels.clear();
   }
   for (int32_t i = first; i <= last; ++i) {
-    if (owner[i] >= 0) parts[owner[i]].pixels.push_back(i);
+    if (owner[i - first] >= 0) parts[owner[i - first]].pixels.push_back(i);
   }
-  auto in_part = [&](int32_t i) { return owner[i] >= 0; };
+  auto in_part = [&](int32_t i) { return i >= first && i <= last && owner[i - first] >= 0; };
   // A wall or panel runs on in its own plane, and it is not level; an object touching one (a box
   // pushed against a shelf's back panel) meets it at a crease, and the level top of a product
   // runs on into the tops of those behind it, beyond what is seen of the floor.
@@ -447,7 +459,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
     const int candidates_of = part.support;
     StandsOnBoard(part);
-    ComputePartStats(*cloud, rgb.get(), planes->planes, part);
+    // The stats are a function of the pixels and the support: they change only with the support.
+    if (part.support != candidates_of) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
     const float needed_m = static_cast<float>(min_object_height_m_);
     if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;

@@ -405,29 +405,23 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
 
   if (context.ShouldStop()) return Cancelled("SupportPlanes: told to stop");
 
-  // Label every pixel with the first candidate plane it lies on.
+  // A pixel's label is the first candidate plane it lies on. Only the sample pixels of the grid
+  // are labelled here; the others are tested below, and only within cells of a support.
   const int gw = (w + step - 1) / step, gh = (h + step - 1) / step;
-  std::vector<int8_t> label(static_cast<size_t>(w) * h, -1);
   const float base = static_cast<float>(inlier_distance_m_);
-  // Sizes and pointers held in locals and one store per pixel: a store through int8_t may alias
-  // anything, so the compiler would reload the candidate list after each one.
-  const size_t pixel_count = label.size(), candidate_count = candidates.size();
+  const size_t candidate_count = candidates.size();
   const PlaneFit* const candidate_list = candidates.data();
-  const Eigen::Vector3f* const points = pts.data();
-  int8_t* const labels = label.data();
-  for (size_t i = 0; i < pixel_count && candidate_count > 0; ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!OrganizedCloud::Valid(p)) continue;
+  auto on_candidate = [&](const Eigen::Vector3f& p, float thr, size_t c) {
+    return std::abs(candidate_list[c].normal_C.dot(p) + candidate_list[c].offset_m) < thr;
+  };
+  auto label_of = [&](const Eigen::Vector3f& p) -> int8_t {
+    if (!OrganizedCloud::Valid(p)) return -1;
     const float thr = base * (0.5f + 0.5f * p.z() * p.z());
-    int8_t on = -1;
     for (size_t c = 0; c < candidate_count; ++c) {
-      if (std::abs(candidate_list[c].normal_C.dot(p) + candidate_list[c].offset_m) < thr) {
-        on = static_cast<int8_t>(c);
-        break;
-      }
+      if (on_candidate(p, thr, c)) return static_cast<int8_t>(c);
     }
-    labels[i] = on;
-  }
+    return -1;
+  };
   // Connected regions of each plane on the sample grid; cell_label is the label of each cell's
   // sample pixel.
   std::vector<int8_t> cell_label(static_cast<size_t>(gw) * gh);
@@ -435,7 +429,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     const int y = std::min(h - 1, gy * step + step / 2);
     for (int gx = 0; gx < gw; ++gx) {
       const int x = std::min(w - 1, gx * step + step / 2);
-      cell_label[gy * gw + gx] = label[static_cast<size_t>(y) * w + x];
+      cell_label[gy * gw + gx] = label_of(pts[static_cast<size_t>(y) * w + x]);
     }
   }
   auto grid_label = [&](int gx, int gy) { return cell_label[gy * gw + gx]; };
@@ -521,23 +515,32 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     seen_from_below.push_back(underside ? 1 : 0);
   }
   // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region. The
-  // support of each cell and the cell of each column are looked up once, not per pixel.
+  // support of each cell is looked up once, not per pixel.
   std::vector<int> cell_support(static_cast<size_t>(gw) * gh, -1);
   for (int c = 0; c < gw * gh; ++c) {
     if (cell_label[c] >= 0) cell_support[c] = support_of_root[regions.Find(c)];
   }
-  std::vector<int> column_cell(w);
-  for (int x = 0; x < w; ++x) column_cell[x] = std::min(gw - 1, x / step);
+  // A pixel is an inlier when its label is its cell's: it lies on that candidate and on none
+  // before it. Cells of no support are skipped whole; cell column gx holds the image columns
+  // gx * step .. (gx + 1) * step - 1 (gw = ceil(w / step)).
+  const Eigen::Vector3f* const points = pts.data();
   for (int y = 0; y < h; ++y) {
     const int row_cell = std::min(gh - 1, y / step) * gw;
-    const int8_t* row_label = label.data() + static_cast<size_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const int8_t l = row_label[x];
-      if (l < 0) continue;
-      const int cell = row_cell + column_cell[x];
-      if (cell_label[cell] != l) continue;
+    const Eigen::Vector3f* row_points = points + static_cast<size_t>(y) * w;
+    for (int gx = 0; gx < gw; ++gx) {
+      const int cell = row_cell + gx;
       const int s = cell_support[cell];
-      if (s >= 0) planes[s].inlier_pixels.push_back(static_cast<int32_t>(y * w + x));
+      if (s < 0) continue;
+      const size_t l = static_cast<size_t>(cell_label[cell]);
+      std::vector<int32_t>& inliers = planes[s].inlier_pixels;
+      for (int x = gx * step; x < std::min(w, (gx + 1) * step); ++x) {
+        const Eigen::Vector3f& p = row_points[x];
+        if (!OrganizedCloud::Valid(p)) continue;
+        const float thr = base * (0.5f + 0.5f * p.z() * p.z());
+        size_t c = 0;
+        while (c < l && !on_candidate(p, thr, c)) ++c;
+        if (c == l && on_candidate(p, thr, l)) inliers.push_back(static_cast<int32_t>(y * w + x));
+      }
     }
   }
   // Undersides are raised to their boards' tops. They are no objects' tops (below them the
