@@ -516,9 +516,17 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
   }
   // Full-resolution inliers: pixels on the plane whose grid cell belongs to the region. The
   // support of each cell is looked up once, not per pixel.
+  // Each support's inliers lie in its cells, step x step pixels each: room for them is reserved
+  // once, not grown pixel by pixel.
   std::vector<int> cell_support(static_cast<size_t>(gw) * gh, -1);
+  std::vector<size_t> support_cells(planes.size(), 0);
   for (int c = 0; c < gw * gh; ++c) {
-    if (cell_label[c] >= 0) cell_support[c] = support_of_root[regions.Find(c)];
+    if (cell_label[c] < 0) continue;
+    cell_support[c] = support_of_root[regions.Find(c)];
+    if (cell_support[c] >= 0) ++support_cells[cell_support[c]];
+  }
+  for (size_t s = 0; s < planes.size(); ++s) {
+    planes[s].inlier_pixels.reserve(support_cells[s] * static_cast<size_t>(step) * step);
   }
   // A pixel is an inlier when its label is its cell's: it lies on that candidate and on none
   // before it. Cells of no support are skipped whole; cell column gx holds the image columns
