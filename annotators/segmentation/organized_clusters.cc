@@ -1,5 +1,6 @@
 #include "annotators/segmentation/organized_clusters.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -42,6 +43,87 @@ bool SeenFromBelow(const SupportPlane& plane, const NormalMap& normals, const Ei
     if (along > 0.7f) ++level;
   }
   return down > level;
+}
+
+// Thin plates standing on edge, low, and seen along their length: a shelf's product separators
+// (plates 5 cm tall from a floor's front edge to its back, between two facings), one or several
+// that a part joined across the products between them. Each piece of the part that is connected
+// in the image (but a few stray pixels) has a line for a footprint on the support: across it the
+// points spread (sd) under kPlateSpread_m, along it over kPlateLength_m and kPlateAspect times
+// the spread across, and it runs away from the camera (within 45
+// degrees of the view's direction on the support; a box seen face-on, only its front in view,
+// has a line of a footprint too, but across the view). Objects that low and that thin lie flat
+// (cutlery), which the height test has dropped already.
+constexpr float kPlateHeight_m = 0.07f;
+constexpr float kPlateSpread_m = 0.01f;
+constexpr float kPlateLength_m = 0.02f;
+constexpr float kPlateAspect = 3.f;   // along / across, at least
+constexpr double kPieceShare = 0.05;  // smaller pieces (a few stray pixels) say nothing
+
+bool PlateAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
+                       const std::vector<int32_t>& piece) {
+  Eigen::Vector2f mean = Eigen::Vector2f::Zero();
+  Eigen::Matrix2f second = Eigen::Matrix2f::Zero();
+  size_t count = 0;
+  const size_t step = std::max<size_t>(1, piece.size() / 500);
+  for (size_t k = 0; k < piece.size(); k += step) {
+    const Eigen::Vector3f& p = cloud.points_C[piece[k]];
+    if (!OrganizedCloud::Valid(p)) continue;
+    const Eigen::Vector2f uv = support.PlaneCoordinates(p);
+    mean += uv;
+    second += uv * uv.transpose();
+    ++count;
+  }
+  if (count < 10) return false;
+  mean /= static_cast<float>(count);
+  const Eigen::Matrix2f covariance = second / static_cast<float>(count) - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f> axes(covariance);
+  const float across = std::sqrt(std::max(0.f, axes.eigenvalues()(0)));
+  const float along = std::sqrt(std::max(0.f, axes.eigenvalues()(1)));
+  if (across >= kPlateSpread_m || along <= kPlateLength_m || along < kPlateAspect * across) {
+    return false;
+  }
+  // The view's direction on the support: from the camera (the origin) to the piece's centroid.
+  const Eigen::Vector2f view =
+      (mean - support.PlaneCoordinates(Eigen::Vector3f::Zero())).normalized();
+  return std::abs(view.dot(axes.eigenvectors().col(1))) > std::sqrt(0.5f);
+}
+
+// `pixels` ascending (step 6 restores the order).
+bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
+                        const ClusterPart& part, const std::vector<int32_t>& pixels) {
+  if (part.top_height_m >= kPlateHeight_m || pixels.size() < 10) return false;
+  // The part's pieces connected in the image (4-neighbours), by a union-find over its pixels.
+  const int w = cloud.width;
+  std::vector<int32_t> parent(pixels.size());
+  for (size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<int32_t>(k);
+  auto find = [&](int32_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  auto index_of = [&](int32_t pixel) -> int32_t {
+    const auto it = std::lower_bound(pixels.begin(), pixels.end(), pixel);
+    return it != pixels.end() && *it == pixel ? static_cast<int32_t>(it - pixels.begin()) : -1;
+  };
+  for (size_t k = 0; k < pixels.size(); ++k) {
+    const int32_t i = pixels[k];
+    const int32_t left = i % w > 0 ? index_of(i - 1) : -1, up = i >= w ? index_of(i - w) : -1;
+    for (int32_t j : {left, up}) {
+      if (j >= 0) parent[find(static_cast<int32_t>(k))] = find(j);
+    }
+  }
+  std::vector<std::vector<int32_t>> pieces(pixels.size());
+  for (size_t k = 0; k < pixels.size(); ++k)
+    pieces[find(static_cast<int32_t>(k))].push_back(pixels[k]);
+  size_t plates = 0;
+  for (const auto& piece : pieces) {
+    if (static_cast<double>(piece.size()) < kPieceShare * static_cast<double>(pixels.size())) {
+      continue;
+    }
+    if (!PlateAlongTheView(cloud, support, piece)) return false;
+    ++plates;
+  }
+  return plates > 0;
 }
 
 // The 10th percentile of a part's heights above `plane`: where its lowest points are, robust to
@@ -464,6 +546,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     const float needed_m = static_cast<float>(min_object_height_m_);
     if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
+    if (PlatesAlongTheView(*cloud, planes->planes[part.support], part, part.pixels)) continue;
     if (ContinuesBeyondSupport(part, candidates_of)) continue;
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;

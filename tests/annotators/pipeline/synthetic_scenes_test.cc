@@ -55,8 +55,10 @@ namespace {
 // shoulder, up to 2 cm below the body's top, crowns it: precision 0.922 -> 0.940 and size 0.924 ->
 // 0.949 (the necks of detergent#2 and #5 on 9002 no longer on their own): floor 0.94 for size.
 // The Shape annotator's fits count a point only where its normal agrees with the fit: shape 0.989
-// -> 1.000 (can#4 on 9003, a short arc seen past can#3, was box): floor 0.99.
-constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.90, kShapeFloor = 0.99, kSizeFloor = 0.94;
+// -> 1.000 (can#4 on 9003, a short arc seen past can#3, was box): floor 0.99. Thin plates standing
+// on edge along the view are no objects (the separators of 9001's left can facings, joined across
+// the cans): precision 0.940 -> 0.959, floor 0.95.
+constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.95, kShapeFloor = 0.99, kSizeFloor = 0.94;
 
 // The shipped continuous pipeline, as sherlockd runs it.
 Result<Pipeline> ContinuousPipeline() {
@@ -195,10 +197,10 @@ TEST(SyntheticScenes, AShelfCansHypothesisHoldsNoOtherCans) {
 }
 
 // A shelf's product separators are thin grey plates running from the floor's front edge to its
-// back between the facings: no pieces of the products beside them. Joined as fragments, they
-// widened a can's footprint (its shape came out box) and pulled tea#2's centre 12 cm off, into the
-// separator's (missed on seeds 102 and 103); kept apart, tea#2 went as a tiny piece into the back
-// panel it stands against, and was dropped with it. Tuning seeds only.
+// back between the facings: no pieces of the products beside them, and no objects. Joined as
+// fragments, they widened a can's footprint (its shape came out box) and pulled tea#2's centre 12
+// cm off, into the separator's (missed on seeds 102 and 103); kept apart, tea#2 went as a tiny
+// piece into the back panel it stands against, and was dropped with it. Tuning seeds only.
 TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
   auto pipeline = ContinuousPipeline();
   ASSERT_TRUE(pipeline.ok()) << pipeline.status();
@@ -216,7 +218,13 @@ TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
       ++hypotheses;
       size_t on_separators = 0;
       for (int32_t i : hyp.pixels()) on_separators += separators.count(labels.data()[i]);
-      // A separator found alone is an extra hypothesis (seed 103 has one), not a product's piece.
+      // Nor are separators objects of their own: on seed 103 three of them (1486 of 1584 px),
+      // joined across the cans between them, made an extra hypothesis. Thin plates standing on
+      // edge along the view are dropped now (PlatesAlongTheView in organized_clusters.cc).
+      EXPECT_LE(2 * on_separators, hyp.pixels().size())
+          << "seed " << seed << ": a hypothesis of " << hyp.pixels().size() << " px at roi "
+          << hyp.roi().x << "," << hyp.roi().y << " is mostly separators (" << on_separators
+          << " px)";
       if (2 * on_separators > hyp.pixels().size()) continue;
       // Before: 10 of 30 hypotheses on seed 102 held 370 to 1270 separator pixels, up to 58% of
       // them (tea#2's); now each below 10% (a separator widens a cereal box's footprint by
