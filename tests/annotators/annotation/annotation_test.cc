@@ -25,6 +25,7 @@
 #include "engine/map/semantic_map.h"
 #include "engine/pipeline/pipeline_spec.h"
 #include "engine/scene/builtin_scenes.h"
+#include "tests/annotators/synthetic_tuning.h"
 
 namespace sherlock {
 namespace {
@@ -256,11 +257,6 @@ TEST(GeometryAnnotator, HeightIsFromTheSupportUnderTheObjectWhenItsPlaneIsFitted
 // tea boxes (8 cm) of the third floor, whose tops are in view, measured 0.112-0.118 m and
 // 0.071-0.073 m from the floor's fitted plane; from the floor around them, within 3 mm.
 TEST(GeometryAnnotator, ShelfProductsAreAsTallAsTheyAreOnTheirFittedOffLevelFloor) {
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  ASSERT_TRUE(spec.ok()) << spec.status();
-  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   auto scene = LoadBuiltinScene("supermarket-shelf");
   ASSERT_TRUE(scene.ok()) << scene.status();
   std::map<uint16_t, const SceneObject*> by_label;
@@ -285,11 +281,8 @@ TEST(GeometryAnnotator, ShelfProductsAreAsTallAsTheyAreOnTheirFittedOffLevelFloo
       ++measured;
     }
   };
-  Executor executor;
-  const std::vector<uint64_t> seeds(std::begin(kSyntheticTuningSeeds),
-                                    std::end(kSyntheticTuningSeeds));
-  ASSERT_TRUE(
-      EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, seeds, {}, inspect).ok());
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"}, inspect);
+  ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_GE(measured, 24);  // 8 cans and 3 tea boxes in view on each seed, most found
 }
 

@@ -17,9 +17,12 @@
 #include "engine/pipeline/pipeline_spec.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/renderer.h"
+#include "tests/annotators/synthetic_tuning.h"
 
 namespace sherlock {
 namespace {
+
+using testing::ContinuousPipeline;
 
 // The figures reached on the held-out seeds, as floors. They fell from the session-2 floors
 // (0.68 / 0.80 / 0.88 / 0.87) when the shelf scene got rows of products and separators: see
@@ -59,14 +62,6 @@ namespace {
 // on edge along the view are no objects (the separators of 9001's left can facings, joined across
 // the cans): precision 0.940 -> 0.959, floor 0.95.
 constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.95, kShapeFloor = 0.99, kSizeFloor = 0.94;
-
-// The shipped continuous pipeline, as sherlockd runs it.
-Result<Pipeline> ContinuousPipeline() {
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  if (!spec.ok()) return spec.status();
-  return Pipeline::Build(BuiltinRegistry(), *spec);
-}
 
 // Expects every object whose id begins with `prefix` (the scene's "can#", "tea#", ...) to be
 // found, naming the seed and the cause of each miss; returns how many there were.
@@ -110,12 +105,7 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
 // floor above (and whatever the frame's edge cuts) are said hidden; the objects whose top is in
 // view, on the shelf, the breakfast table and the lab bench, are not.
 TEST(SyntheticScenes, GeometrySaysWhenATopIsHidden) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, BuiltinSceneNames(),
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  auto report = testing::OnTuningSeeds(BuiltinSceneNames());
   ASSERT_TRUE(report.ok()) << report.status();
   const SyntheticReport::TopTest top = report->top_test();
   ASSERT_GE(top.objects[0], 9) << "the scene shows fewer hidden tops than it did";
@@ -129,12 +119,7 @@ TEST(SyntheticScenes, GeometrySaysWhenATopIsHidden) {
 // objects, not one object split by an occluder (they were joined, and the row with them, into a
 // hypothesis matching none of them). Tuning seeds only.
 TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"});
   ASSERT_TRUE(report.ok()) << report.status();
   const int cans = ExpectFoundAll(*report, "can#");
   EXPECT_GE(cans, 18) << "fewer front cans counted than the scene shows";
@@ -148,8 +133,6 @@ TEST(SyntheticScenes, ShelfCansSeenPastANearerOneStayApart) {
 // own 781. A fragment beside a product's part and seen past a nearer surface, or lying beyond the
 // part's back, is no piece of it now (AbsorbNearbyFragments). Tuning seeds only.
 TEST(SyntheticScenes, AShelfCansHypothesisHoldsNoOtherCans) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   auto scene = LoadBuiltinScene("supermarket-shelf");
   ASSERT_TRUE(scene.ok()) << scene.status();
   std::map<uint16_t, std::string> cans;  // label -> id, every can of every row
@@ -180,11 +163,7 @@ TEST(SyntheticScenes, AShelfCansHypothesisHoldsNoOtherCans) {
           << " px holds " << others << " px of other cans";
     }
   };
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_GE(front_cans, 18);
   int cans_found = 0;
@@ -202,8 +181,6 @@ TEST(SyntheticScenes, AShelfCansHypothesisHoldsNoOtherCans) {
 // cm off, into the separator's (missed on seeds 102 and 103); kept apart, tea#2 went as a tiny
 // piece into the back panel it stands against, and was dropped with it. Tuning seeds only.
 TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   auto scene = LoadBuiltinScene("supermarket-shelf");
   ASSERT_TRUE(scene.ok()) << scene.status();
   std::set<uint16_t> separators;
@@ -234,11 +211,7 @@ TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
           << hyp.roi().x << "," << hyp.roi().y << " holds " << on_separators << " px of separators";
     }
   };
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_GE(hypotheses, 60);
   const int teas = ExpectFoundAll(*report, "tea#");
@@ -250,8 +223,6 @@ TEST(SyntheticScenes, ShelfSeparatorsAreNoPiecesOfTheProducts) {
 // hypothesis held 75% of it on seed 102 (the neck and cap were dropped), and the red-capped one's
 // cap was an extra hypothesis on seeds 104, 106 and 110. Tuning seeds only.
 TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   std::map<std::string, std::map<uint16_t, std::string>> bottles;  // scene -> label -> id
   for (const std::string name : {"chemistry-lab", "supermarket-shelf"}) {
     auto scene = LoadBuiltinScene(name);
@@ -286,11 +257,7 @@ TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
       }
     }
   };
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"chemistry-lab", "supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+  auto report = testing::OnTuningSeeds({"chemistry-lab", "supermarket-shelf"}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_EQ(lab_bottles, 6);
   EXPECT_EQ(detergents, 21);
@@ -305,12 +272,7 @@ TEST(SyntheticScenes, ABottlesNeckAndCapAreInItsHypothesis) {
 // hypotheses on seeds 105, 108 and 9002. Each front bottle whose top is in view is its whole
 // height now. Tuning seeds only.
 TEST(SyntheticScenes, ADetergentBottlesNeckJoinsItAboveItsShoulder) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"});
   ASSERT_TRUE(report.ok()) << report.status();
   int bottles = 0;
   for (const SyntheticObjectResult& o : report->objects) {
@@ -331,12 +293,7 @@ TEST(SyntheticScenes, ADetergentBottlesNeckJoinsItAboveItsShoulder) {
 // (a panel shows no level top of its own): cereal#4, the front box of a row of three, counted as
 // furniture on seed 102 (and 103 before the separators were kept apart). Tuning seeds only.
 TEST(SyntheticScenes, TheFrontBoxOfADeepShelfRowIsNoFurniture) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)));
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"});
   ASSERT_TRUE(report.ok()) << report.status();
   const int boxes = ExpectFoundAll(*report, "cereal#");
   EXPECT_EQ(boxes, 15) << "the five front cereal boxes on each of the three seeds";

@@ -13,18 +13,14 @@
 #include "engine/pipeline/executor.h"
 #include "engine/pipeline/pipeline_spec.h"
 #include "engine/scene/builtin_scenes.h"
+#include "tests/annotators/synthetic_tuning.h"
 
 namespace sherlock {
 namespace {
 
-constexpr double kTopFloor_m = 1.30;  // the scene's `floors` (1.28 to 1.30: boards are 2 cm thick)
+using testing::ContinuousPipeline;
 
-Result<Pipeline> ContinuousPipeline() {
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  if (!spec.ok()) return spec.status();
-  return Pipeline::Build(BuiltinRegistry(), *spec);
-}
+constexpr double kTopFloor_m = 1.30;  // the scene's `floors` (1.28 to 1.30: boards are 2 cm thick)
 
 // The shelf's top floor (z 1.30) is above the camera (z 1.1), so only its underside and front edge
 // are seen, and the products on it are seen above that edge. The pasta boxes on the top floor stood
@@ -33,8 +29,6 @@ Result<Pipeline> ContinuousPipeline() {
 // support (its underside raised to the board's top, seen as the top of its front face), and what is
 // seen above it, over it, stands on it.
 TEST(SyntheticSupports, ProductsOnAFloorAboveTheCameraStandOnIt) {
-  auto pipeline = ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   auto scene = LoadBuiltinScene("supermarket-shelf");
   ASSERT_TRUE(scene.ok()) << scene.status();
   uint16_t pasta = 0;
@@ -74,11 +68,7 @@ TEST(SyntheticSupports, ProductsOnAFloorAboveTheCameraStandOnIt) {
     // 3 cm of it are in view (the frame's top edge cuts it off); it measured 0.43 m before.
     EXPECT_LT(geometry->height_above_support_m, 0.05) << "seed " << seed;
   };
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"supermarket-shelf"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+  auto report = testing::OnTuningSeeds({"supermarket-shelf"}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_EQ(frames, 3);
 }
@@ -91,11 +81,6 @@ TEST(SyntheticSupports, ProductsOnAFloorAboveTheCameraStandOnIt) {
 TEST(SyntheticSupports, DrawerHandlesAreNoSupport) {
   auto scene = LoadBuiltinScene("breakfast");
   ASSERT_TRUE(scene.ok()) << scene.status();
-  auto spec =
-      LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
-  ASSERT_TRUE(spec.ok()) << spec.status();
-  auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
   int frames = 0;
   auto inspect = [&](const std::string&, uint64_t seed, const Cas& cas) {
     ++frames;
@@ -110,11 +95,7 @@ TEST(SyntheticSupports, DrawerHandlesAreNoSupport) {
           << " px that is not the counter top";
     }
   };
-  Executor executor;
-  auto report = EvaluateSynthetic(
-      *pipeline, executor, {"breakfast"},
-      std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+  auto report = testing::OnTuningSeeds({"breakfast"}, inspect);
   ASSERT_TRUE(report.ok()) << report.status();
   EXPECT_EQ(frames, 3);
 }
