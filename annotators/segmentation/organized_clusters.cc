@@ -93,7 +93,9 @@ bool PlateAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
 bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
                         const ClusterPart& part, const std::vector<int32_t>& pixels) {
   if (part.top_height_m >= kPlateHeight_m || pixels.size() < 10) return false;
-  // The part's pieces connected in the image (4-neighbours), by a union-find over its pixels.
+  // The part's pieces connected in the image (4-neighbours), by a union-find over its pixels. The
+  // pixels ascend, so the left neighbour is the one before, and a second cursor, never ahead of
+  // the first, finds the one above: one pass.
   const int w = cloud.width;
   std::vector<int32_t> parent(pixels.size());
   for (size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<int32_t>(k);
@@ -101,20 +103,27 @@ bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support
     while (parent[k] != k) k = parent[k] = parent[parent[k]];
     return k;
   };
-  auto index_of = [&](int32_t pixel) -> int32_t {
-    const auto it = std::lower_bound(pixels.begin(), pixels.end(), pixel);
-    return it != pixels.end() && *it == pixel ? static_cast<int32_t>(it - pixels.begin()) : -1;
+  auto unite = [&](size_t a, size_t b) {
+    parent[find(static_cast<int32_t>(a))] = find(static_cast<int32_t>(b));
   };
+  size_t above = 0;
   for (size_t k = 0; k < pixels.size(); ++k) {
     const int32_t i = pixels[k];
-    const int32_t left = i % w > 0 ? index_of(i - 1) : -1, up = i >= w ? index_of(i - w) : -1;
-    for (int32_t j : {left, up}) {
-      if (j >= 0) parent[find(static_cast<int32_t>(k))] = find(j);
-    }
+    if (k > 0 && i % w > 0 && pixels[k - 1] == i - 1) unite(k, k - 1);
+    if (i < w) continue;
+    while (pixels[above] < i - w) ++above;
+    if (pixels[above] == i - w) unite(k, above);
   }
-  std::vector<std::vector<int32_t>> pieces(pixels.size());
-  for (size_t k = 0; k < pixels.size(); ++k)
-    pieces[find(static_cast<int32_t>(k))].push_back(pixels[k]);
+  std::vector<int32_t> piece_of(pixels.size(), -1);  // by root
+  std::vector<std::vector<int32_t>> pieces;
+  for (size_t k = 0; k < pixels.size(); ++k) {
+    int32_t& piece = piece_of[find(static_cast<int32_t>(k))];
+    if (piece < 0) {
+      piece = static_cast<int32_t>(pieces.size());
+      pieces.emplace_back();
+    }
+    pieces[piece].push_back(pixels[k]);
+  }
   size_t plates = 0;
   for (const auto& piece : pieces) {
     if (static_cast<double>(piece.size()) < kPieceShare * static_cast<double>(pixels.size())) {
