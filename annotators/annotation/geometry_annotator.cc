@@ -200,8 +200,9 @@ Status GeometryAnnotator::Process(Cas& cas, const RunContext& context) {
     size.size = SizeOf(geometry.extent_m.maxCoeff());
     size.scores[size.size] = 1.0;
     // A hidden top makes the height a lower bound: the size may be a class larger than it says
-    // (never smaller). The matcher sees both words; the belief state's fusion weighs the vote
-    // less than that of a view of the whole thing.
+    // (never smaller). The matcher sees both words. The belief state's fusion takes the word
+    // alone, and its learned table for Geometry, not the vote's confidence, says how far to trust
+    // it.
     if (size.size != "big" &&
         TopOccluded(hyp.pixels(), *cloud, cas.frame().intrinsics, z_C, level + top)) {
       size.confidence = kTopOccludedConfidence;

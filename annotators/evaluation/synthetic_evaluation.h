@@ -27,8 +27,8 @@ namespace sherlock {
 /// A counted object's size is scored only when its top is in view: some visible point of it is
 /// within `top_tolerance_m` of its highest point. A bottle in a shelf's back row whose shoulders
 /// and cap are behind the floor above shows a lower bound of its height, and no measurement of
-/// the part in view tells 0.25 m from 0.28 m (Geometry says so: Geometry::top_occluded). The
-/// report says how many matched objects this leaves unscored and how many of them are right.
+/// the part in view tells 0.25 m from 0.28 m (Geometry says so: GeometryAnnotator::TopOccluded).
+/// The report says how many matched objects this leaves unscored and how many of them are right.
 struct VisibilityRule {
   double min_extent_m = 0.03;
   size_t min_visible_pixels = 200;

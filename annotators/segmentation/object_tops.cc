@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "annotators/common/depth_continuity.h"
 #include "engine/cas/views.h"
 
 namespace sherlock {
@@ -13,12 +14,6 @@ constexpr float kTopShare = 0.5f;     // of the edge columns running down to a l
 constexpr int kMinEdgeColumns = 8;    // fewer edge columns judge nothing
 constexpr int kMaxWalk_px = 400;      // an object's front face is shorter in the image
 constexpr int kMaxInvalidRun_px = 2;  // missing depth bridged on the way down
-
-// Neighbours one pixel apart in the image on one surface: the jump allowed grows with depth.
-bool Continuous(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  const float z = a.z();
-  return std::abs(a.z() - b.z()) < std::max(0.006f, 0.015f * z * z);
-}
 
 }  // namespace
 
@@ -57,7 +52,7 @@ void DropObjectTops(const std::vector<Eigen::Vector3f>& points_C, int w,
           continue;
         }
         invalid = 0;
-        if (!Continuous(*last, points_C[i])) break;
+        if (!NeighboursContinuous(*last, points_C[i])) break;
         if (plane_of[i] >= 0 && lower[plane_of[i]]) {
           ++standing;
           break;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "annotators/common/union_find.h"
 #include "annotators/segmentation/occlusion_merge.h"
@@ -13,6 +14,23 @@
 namespace sherlock {
 namespace {
 
+// The `decile`-th tenth of a part's heights above `plane` (the value at index size * decile / 10
+// of them sorted), nullopt when none of its points has depth.
+std::optional<float> HeightDecile(const OrganizedCloud& cloud, const SupportPlane& plane,
+                                  const ClusterPart& part, int decile) {
+  std::vector<float> heights;
+  heights.reserve(part.pixels.size());
+  for (int32_t i : part.pixels) {
+    const Eigen::Vector3f& p = cloud.points_C[i];
+    if (OrganizedCloud::Valid(p)) heights.push_back(plane.HeightOf(p));
+  }
+  if (heights.empty()) return std::nullopt;
+  const auto at = heights.begin() +
+                  static_cast<std::ptrdiff_t>(heights.size() * static_cast<size_t>(decile) / 10);
+  std::nth_element(heights.begin(), at, heights.end());
+  return *at;
+}
+
 // The 90th percentile of a part's heights above its support, for the flat-thing test: the
 // highest point of a knife 12 mm thick lying on the table is 15-16 mm up at a metre (depth noise),
 // its 90th percentile 13.5 mm, a spoon's (15 mm) 16.6 mm. Parts clearly above the threshold keep
@@ -20,16 +38,7 @@ namespace {
 float RobustTop(const OrganizedCloud& cloud, const SupportPlane& support, const ClusterPart& part,
                 float needed_below_m) {
   if (part.top_height_m >= needed_below_m) return part.top_height_m;
-  std::vector<float> heights;
-  heights.reserve(part.pixels.size());
-  for (int32_t i : part.pixels) {
-    const Eigen::Vector3f& p = cloud.points_C[i];
-    if (OrganizedCloud::Valid(p)) heights.push_back(support.HeightOf(p));
-  }
-  if (heights.empty()) return part.top_height_m;
-  const auto at = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() * 9 / 10);
-  std::nth_element(heights.begin(), at, heights.end());
-  return *at;
+  return HeightDecile(cloud, support, part, 9).value_or(part.top_height_m);
 }
 
 // Whether `plane` is the underside of a board seen from below (SupportPlanes raises such a plane
@@ -50,9 +59,9 @@ bool SeenFromBelow(const SupportPlane& plane, const NormalMap& normals, const Ei
 // that a part joined across the products between them. Each piece of the part that is connected
 // in the image (but a few stray pixels) has a line for a footprint on the support: across it the
 // points spread (sd) under kPlateSpread_m, along it over kPlateLength_m and kPlateAspect times
-// the spread across, and it runs away from the camera (within 45
-// degrees of the view's direction on the support; a box seen face-on, only its front in view,
-// has a line of a footprint too, but across the view). Objects that low and that thin lie flat
+// the spread across, and it runs away from the camera (within 45 degrees of the view's direction
+// on the support; a box seen face-on, only its front in view, has a line of a footprint too, but
+// across the view). Objects that low and that thin lie flat
 // (cutlery), which the height test has dropped already.
 constexpr float kPlateHeight_m = 0.07f;
 constexpr float kPlateSpread_m = 0.01f;
@@ -89,9 +98,10 @@ bool PlateAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
   return std::abs(view.dot(axes.eigenvectors().col(1))) > std::sqrt(0.5f);
 }
 
-// `pixels` ascending (step 6 restores the order).
+// REQUIRES: part.pixels ascending (step 6 restores the order).
 bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
-                        const ClusterPart& part, const std::vector<int32_t>& pixels) {
+                        const ClusterPart& part) {
+  const std::vector<int32_t>& pixels = part.pixels;
   if (part.top_height_m >= kPlateHeight_m || pixels.size() < 10) return false;
   // The part's pieces connected in the image (4-neighbours), by a union-find over its pixels. The
   // pixels ascend, so the left neighbour is the one before, and a second cursor, never ahead of
@@ -138,16 +148,7 @@ bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support
 // The 10th percentile of a part's heights above `plane`: where its lowest points are, robust to
 // noise and to a few pixels of what it stands in front of.
 float LowHeight(const OrganizedCloud& cloud, const SupportPlane& plane, const ClusterPart& part) {
-  std::vector<float> heights;
-  heights.reserve(part.pixels.size());
-  for (int32_t i : part.pixels) {
-    const Eigen::Vector3f& p = cloud.points_C[i];
-    if (OrganizedCloud::Valid(p)) heights.push_back(plane.HeightOf(p));
-  }
-  if (heights.empty()) return -1e9f;
-  const auto at = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 10);
-  std::nth_element(heights.begin(), at, heights.end());
-  return *at;
+  return HeightDecile(cloud, plane, part, 1).value_or(-1e9f);
 }
 
 constexpr float kSameSurfaceCos = 0.8f;   // normals within ~37 degrees: one wall or panel
@@ -555,7 +556,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     const float needed_m = static_cast<float>(min_object_height_m_);
     if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
-    if (PlatesAlongTheView(*cloud, planes->planes[part.support], part, part.pixels)) continue;
+    if (PlatesAlongTheView(*cloud, planes->planes[part.support], part)) continue;
     if (ContinuesBeyondSupport(part, candidates_of)) continue;
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;

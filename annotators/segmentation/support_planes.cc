@@ -13,6 +13,7 @@
 #endif
 
 #include "annotators/common/convex_polygon.h"
+#include "annotators/common/depth_continuity.h"
 #include "annotators/common/union_find.h"
 #include "annotators/segmentation/object_tops.h"
 #include "engine/cas/annotations.h"
@@ -276,12 +277,6 @@ bool JoinNearbyFragments(const std::vector<PlaneFit>& candidates,
   return joined;
 }
 
-// Neighbours one pixel apart in the image on one surface: the jump allowed grows with depth.
-bool Continuous(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  const float z = a.z();
-  return std::abs(a.z() - b.z()) < std::max(0.006f, 0.015f * z * z);
-}
-
 // How far the top of a board seen from below (a shelf floor above the camera) lies above `plane`,
 // fitted to its underside: the median over the image columns of the highest point of its front
 // face, the vertical surface seen rising, depth continuous, from the underside's front edge (its
@@ -305,7 +300,8 @@ float BoardThickness(const SupportPlane& plane, const std::vector<Eigen::Vector3
     float rise = face ? plane.HeightOf(pts[i]) : 0.f;
     for (int y = top[x] - 1; y >= 0; --y) {
       const size_t j = static_cast<size_t>(y) * w + x;
-      if (!OrganizedCloud::Valid(pts[j]) || !on_face(j) || !Continuous(pts[i], pts[j])) break;
+      if (!OrganizedCloud::Valid(pts[j]) || !on_face(j) || !NeighboursContinuous(pts[i], pts[j]))
+        break;
       rise = std::max(rise, plane.HeightOf(pts[j]));
       face = true;
       i = j;
