@@ -1,8 +1,12 @@
 #include "annotators/evaluation/synthetic_evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <set>
+#include <utility>
 
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
@@ -83,6 +87,73 @@ std::map<uint16_t, double> HighestVisible(const CleanRender& clean, const Frame&
   return highest;
 }
 
+// The labels of objects whose common boundary with another object the noiseless render does not
+// show (VisibilityRule). Depth is continuous across a seam when the step over it is the step within
+// the faces on either side, give or take seam_depth_step_m: a top seen at a grazing angle steps
+// centimetres from one pixel row to the next.
+std::set<uint16_t> FlushObjects(const CleanRender& clean,
+                                const std::map<uint16_t, const SceneObject*>& by_label,
+                                const VisibilityRule& rule) {
+  const int w = clean.labels.width(), h = clean.labels.height();
+  auto depth = [&](int x, int y, uint16_t label) {
+    const bool inside = x >= 0 && y >= 0 && x < w && y < h && clean.labels.at(x, y) == label;
+    return inside ? clean.depth_m.at(x, y) : std::numeric_limits<float>::quiet_NaN();
+  };
+  std::map<std::pair<uint16_t, uint16_t>, size_t> seam, boundary;
+  // Pixel (x, y) of object a and (x + dx, y + dy) of object b.
+  auto meet = [&](int x, int y, int dx, int dy) {
+    const uint16_t a = clean.labels.at(x, y), b = clean.labels.at(x + dx, y + dy);
+    if (a == b || by_label.count(a) == 0 || by_label.count(b) == 0) return;
+    ++boundary[std::minmax(a, b)];
+    const Rgb8 ca = clean.rgb.at(x, y), cb = clean.rgb.at(x + dx, y + dy);
+    if (std::abs(ca.r - cb.r) > rule.seam_color_step ||
+        std::abs(ca.g - cb.g) > rule.seam_color_step ||
+        std::abs(ca.b - cb.b) > rule.seam_color_step) {
+      return;
+    }
+    const float step = depth(x + dx, y + dy, b) - depth(x, y, a);
+    const float before = depth(x, y, a) - depth(x - dx, y - dy, a);
+    const float after = depth(x + 2 * dx, y + 2 * dy, b) - depth(x + dx, y + dy, b);
+    const bool continuous = std::abs(step - before) <= rule.seam_depth_step_m ||
+                            std::abs(step - after) <= rule.seam_depth_step_m;
+    if (continuous) ++seam[std::minmax(a, b)];
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (x + 1 < w) meet(x, y, 1, 0);
+      if (y + 1 < h) meet(x, y, 0, 1);
+    }
+  }
+  std::set<uint16_t> flush;
+  for (const auto& [pair, pixels] : seam) {
+    if (pixels < rule.seam_min_pixels || pixels < rule.seam_min_share * boundary[pair]) continue;
+    flush.insert(pair.first);
+    flush.insert(pair.second);
+  }
+  return flush;
+}
+
+// What a hypothesis with `overlap` (pixels per label) holds besides the object with `own`: the
+// largest three shares, as "<id or furniture or background> <px>", comma-separated.
+std::string AlsoHolds(const std::map<uint16_t, int>& overlap, uint16_t own,
+                      const std::map<uint16_t, const SceneObject*>& by_label) {
+  std::vector<std::pair<int, uint16_t>> others;
+  for (const auto& [label, n] : overlap) {
+    if (label != own) others.emplace_back(n, label);
+  }
+  std::sort(others.rbegin(), others.rend());
+  std::string out;
+  for (size_t k = 0; k < others.size() && k < 3; ++k) {
+    const auto [n, label] = others[k];
+    const auto it = by_label.find(label);
+    const std::string what = it != by_label.end()           ? it->second->id
+                             : label >= kFurnitureLabelBase ? "furniture"
+                                                            : "background";
+    out += (out.empty() ? "" : ", ") + what + " " + std::to_string(n) + " px";
+  }
+  return out;
+}
+
 void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame, const Cas& cas,
                 const Scene& scene, const VisibilityRule& rule, SyntheticReport& report) {
   std::map<uint16_t, const SceneObject*> by_label;
@@ -109,8 +180,10 @@ void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame
   std::vector<Eigen::Vector3d> truth, uncounted;
   std::vector<uint16_t> truth_label;
   const std::vector<Primitive> primitives = scene.Primitives();
-  const std::map<uint16_t, double> highest = HighestVisible(
-      SceneRenderer::RenderClean(primitives, frame.X_WC->cast<float>(), frame.intrinsics), frame);
+  const CleanRender clean =
+      SceneRenderer::RenderClean(primitives, frame.X_WC->cast<float>(), frame.intrinsics);
+  const std::map<uint16_t, double> highest = HighestVisible(clean, frame);
+  const std::set<uint16_t> flush = FlushObjects(clean, by_label, rule);
   for (const auto& [label, v] : visible) {
     const SceneObject* o = by_label[label];
     const Eigen::Vector3d centroid = v.sum / v.pixels;
@@ -166,6 +239,7 @@ void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame
     r.want_size = o.size_class;
     const auto seen = highest.find(o.label);
     r.top_in_view = seen != highest.end() && seen->second >= TopOf(o) - rule.top_tolerance_m;
+    r.flush = flush.count(o.label) != 0;
     r.color = r.shape = r.size = "-";
     if (match[t] >= 0) {
       r.found = true;
@@ -176,6 +250,7 @@ void ScoreFrame(const std::string& scene_name, uint64_t seed, const Frame& frame
         r.size = z->size;
         r.size_confidence = z->confidence;
       }
+      r.also_holds = AlsoHolds(overlap[match[t]], o.label, by_label);
     } else {
       const int own = static_cast<int>(r.visible_pixels);
       int best = -1, best_pixels = 0, parts = 0;
@@ -258,8 +333,8 @@ double SyntheticReport::size_share() const {
                size_scored());
 }
 int SyntheticReport::size_scored() const {
-  return static_cast<int>(std::count_if(objects.begin(), objects.end(),
-                                        [](const auto& o) { return o.found && o.top_in_view; }));
+  return static_cast<int>(
+      std::count_if(objects.begin(), objects.end(), [](const auto& o) { return o.size_scored(); }));
 }
 int SyntheticReport::top_hidden_matched() const {
   return static_cast<int>(std::count_if(objects.begin(), objects.end(),
@@ -268,6 +343,17 @@ int SyntheticReport::top_hidden_matched() const {
 int SyntheticReport::top_hidden_size_right() const {
   return static_cast<int>(std::count_if(objects.begin(), objects.end(), [](const auto& o) {
     return o.found && !o.top_in_view && o.size == o.want_size;
+  }));
+}
+
+int SyntheticReport::flush_matched() const {
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [](const auto& o) {
+    return o.found && o.top_in_view && o.flush;
+  }));
+}
+int SyntheticReport::flush_size_right() const {
+  return static_cast<int>(std::count_if(objects.begin(), objects.end(), [](const auto& o) {
+    return o.found && o.top_in_view && o.flush && o.size == o.want_size;
   }));
 }
 
@@ -306,7 +392,7 @@ Result<SyntheticReport> EvaluateSynthetic(
 
 std::string FormatSyntheticReport(const SyntheticReport& report, bool details) {
   std::string out;
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof(line), "%-18s %7s %5s %7s %7s %9s %6s %6s %6s\n", "scene", "objects",
                 "hyps", "matched", "recall", "precision", "colour", "shape", "size");
   out += line;
@@ -341,6 +427,11 @@ std::string FormatSyntheticReport(const SyntheticReport& report, bool details) {
       "size not scored: %d matched objects whose top is hidden (%d of them right anyway)\n",
       report.top_hidden_matched(), report.top_hidden_size_right());
   out += line;
+  std::snprintf(line, sizeof(line),
+                "size not scored: %d matched objects flush with another one along a seam not in "
+                "view (%d of them right anyway)\n",
+                report.flush_matched(), report.flush_size_right());
+  out += line;
   const SyntheticReport::TopTest top = report.top_test();
   std::snprintf(line, sizeof(line),
                 "Geometry says the top is hidden for %d of %d such objects (sized below big), and "
@@ -357,6 +448,8 @@ std::string FormatSyntheticReport(const SyntheticReport& report, bool details) {
     } else if (!o.color_ok() || !o.shape_ok() || o.size != o.want_size) {
       std::string notes;
       if (!o.top_in_view) notes += "; top hidden, size not scored";
+      if (o.top_in_view && o.flush) notes += "; flush with another object, size not scored";
+      if (!o.also_holds.empty()) notes += "; its hypothesis also holds " + o.also_holds;
       if (o.size_confidence < 1.0) notes += "; Geometry: top hidden";
       std::snprintf(line, sizeof(line),
                     "  %s seed %llu: %s colour %s/%s shape %s/%s size %s/%s (got/want%s)\n",

@@ -10,6 +10,8 @@ sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test
               LIBS sherlock::annotators)
 sherlock_test(synthetic_scenes_test SOURCES pipeline/synthetic_scenes_test.cc
               LIBS sherlock::annotators)
+sherlock_test(synthetic_evaluation_test SOURCES evaluation/synthetic_evaluation_test.cc
+              LIBS sherlock::annotators)
 sherlock_test(annotation_test SOURCES annotation/annotation_test.cc LIBS sherlock::annotators)
 sherlock_test(second_experts_test SOURCES annotation/second_experts_test.cc LIBS sherlock::annotators)
 add_subdirectory(experts)

@@ -61,7 +61,12 @@ using testing::ContinuousPipeline;
 // -> 1.000 (can#4 on 9003, a short arc seen past can#3, was box): floor 0.99. Thin plates standing
 // on edge along the view are no objects (the separators of 9001's left can facings, joined across
 // the cans): precision 0.940 -> 0.959, floor 0.95.
-constexpr double kRecallFloor = 0.97, kPrecisionFloor = 0.95, kShapeFloor = 0.99, kSizeFloor = 0.94;
+// Session 10: the held-out seeds are twenty (9001-9020; 0.99 of three seeds' 96 objects allowed no
+// error), and size is not scored for an object whose common boundary with another one the view
+// does not show (a tea box with those behind it in its row, flush): recall 0.995, precision 0.980,
+// size 0.983.
+constexpr double kRecallFloor = 0.99, kPrecisionFloor = 0.975, kShapeFloor = 0.99,
+                 kSizeFloor = 0.975;
 
 // Expects every object whose id begins with `prefix` (the scene's "can#", "tea#", ...) to be
 // found, naming the seed and the cause of each miss; returns how many there were.
@@ -88,11 +93,11 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
   ASSERT_TRUE(report.ok()) << report.status();
   std::printf("%s", FormatSyntheticReport(*report, true).c_str());
   ASSERT_GT(report->objects.size(), 0u);
-  // The issue's target is 0.99 / 0.98: not met yet. The misses left are on the shelf: products
-  // pushed to the back beside fuller facings (cereal#1, #3) count as furniture where their tops
-  // run on into the back panel, small cans and tea boxes between separators are not segmented,
-  // bottles come out in pieces or joined to the bottle behind them, and a product's hypothesis
-  // holds the products behind it in its row (shape and size of the row, not of the product).
+  // The issue's target is 0.99 / 0.98: recall and colour, shape meet it; precision and size not
+  // yet. What is left is on the shelf: the back panel seen between the bottles of its lowest
+  // floor and a side panel taken for products, pieces of back-row bottles, and the single tea box
+  // of the third facing joined to the boxes behind the one beside it (`--details` says what each
+  // wrong size's hypothesis also holds).
   EXPECT_GE(report->recall(), kRecallFloor);
   EXPECT_GE(report->precision(), kPrecisionFloor);
   EXPECT_GE(report->color_share(), 0.98);
