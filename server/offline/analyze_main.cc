@@ -8,12 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "annotators/register.h"
 #include "engine/cas/views.h"
 #include "engine/pipeline/executor.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/renderer.h"
 #include "server/common/input.h"
 #include "server/common/paths.h"
 
@@ -126,6 +129,20 @@ std::string DefaultPipeline() {
   return std::filesystem::exists(PipelinePath("continuous")) ? "continuous" : "preprocessing";
 }
 
+// The input's frame; a built-in scene ("scene:<name>") rendered with `seed` when one is given, the
+// way `sherlock evaluate --synthetic --seeds` renders it.
+Result<std::shared_ptr<const Frame>> InputFrame(const std::string& input, int frame_index,
+                                                const std::optional<uint64_t>& seed) {
+  constexpr std::string_view kScene = "scene:";
+  if (!seed) return LoadInputFrame(input, frame_index);
+  if (input.rfind(kScene, 0) != 0) {
+    return InvalidArgument("--seed is for scene:<name> inputs, not '" + input + "'");
+  }
+  SHERLOCK_ASSIGN_OR_RETURN(Scene scene, LoadBuiltinScene(input.substr(kScene.size())));
+  return std::make_shared<const Frame>(
+      SceneRenderer::Render(scene, scene.DefaultCameraPose(), *seed));
+}
+
 int Fail(const Status& status) {
   std::fprintf(stderr, "sherlock analyze: %s\n", status.ToString().c_str());
   return 2;
@@ -138,6 +155,7 @@ int main(int argc, char** argv) {
   app.name("sherlock analyze");
   std::string input, pipeline_name = DefaultPipeline(), labels_path, image_path;
   int frame_index = 0;
+  std::optional<uint64_t> seed;
   bool as_json = false;
   app.add_option("input", input,
                  "a .pcd file, a RoboSherlock or TUM folder, a .rec recording, or scene:<name> "
@@ -147,6 +165,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--frame", frame_index, "frame of a recording or TUM sequence, from 0")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed,
+                 "with scene:<name>: the render seed (default the scene's own), as `sherlock "
+                 "evaluate --synthetic --seeds` renders it");
   app.add_flag("--json", as_json, "print JSON (the default and only format)");
   app.add_option("--labels", labels_path, "write a 16-bit label PNG: 0 none, k = hypothesis k");
   app.add_option("--image", image_path, "write the RGB image with each hypothesis outlined");
@@ -156,7 +177,7 @@ int main(int argc, char** argv) {
   if (!spec.ok()) return Fail(spec.status());
   auto pipeline = Pipeline::Build(BuiltinRegistry(), *spec);
   if (!pipeline.ok()) return Fail(pipeline.status());
-  auto frame = LoadInputFrame(input, frame_index);
+  auto frame = InputFrame(input, frame_index, seed);
   if (!frame.ok()) return Fail(frame.status());
   if (const std::string why = FrameInconsistency(**frame); !why.empty()) {
     return Fail(InvalidArgument("input '" + input + "': " + why));

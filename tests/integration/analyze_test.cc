@@ -72,5 +72,29 @@ TEST(AnalyzeTest, AMissingInputIsNamed) {
   EXPECT_NE(out.find("input '/no/such.pcd' not found"), std::string::npos) << out;
 }
 
+// --seed renders a built-in scene as `sherlock evaluate --synthetic --seeds` does: two seeds give
+// two noise draws (different centroids), the same seed twice the same answer; on a file it is
+// refused by name.
+TEST(AnalyzeTest, ASeedRendersTheSceneAsTheEvaluationDoes) {
+  auto centroids = [](const std::string& seed) {
+    std::string out;
+    EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "analyze", "scene:breakfast", "--seed", seed},
+                         out, 120000),
+              0)
+        << out;
+    const auto json = nlohmann::json::parse(out.substr(out.find('{')));
+    std::string all;
+    for (const auto& h : json["hypotheses"]) all += h["centroid"].dump();
+    return all;
+  };
+  const std::string a = centroids("101"), b = centroids("102");
+  ASSERT_FALSE(a.empty());
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a, centroids("101"));
+  std::string out;
+  EXPECT_EQ(RunCommand({BinaryPath("sherlock"), "analyze", "/no/such.pcd", "--seed", "3"}, out), 2);
+  EXPECT_NE(out.find("--seed is for scene:<name> inputs"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace sherlock
