@@ -416,6 +416,18 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
       touch(pa, row + x, row + x + w);
     }
   }
+  // Parts of a product's width that agree in colour join across a crease only when their
+  // footprints nearly share a centre (kFootprintShare of the summed RMS radii): the inside of a
+  // bowl or mug and its outside do, the shoulders of two bottles standing one behind the other in a
+  // shelf row (touching, depth continuous at the crease between them) lie a bottle's diameter
+  // apart. Those of four back-row detergent bottles made one extra hypothesis on seed 105. Wider
+  // parts, pieces of walls and panels dropped together as furniture, join as before.
+  constexpr float kMaxProductRadius_m = 0.05f;
+  auto share_footprint = [](const ClusterPart& a, const ClusterPart& b) {
+    return std::max(a.footprint_radius_m, b.footprint_radius_m) >= kMaxProductRadius_m ||
+           (a.footprint_uv_m - b.footprint_uv_m).norm() <
+               kFootprintShare * (a.footprint_radius_m + b.footprint_radius_m);
+  };
   UnionFind groups(static_cast<int>(parts.size()));
   for (const auto& [pair, count] : shared) {
     if (count < kMinSharedBoundary) continue;
@@ -426,7 +438,7 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
     const bool fragment = std::min(a.pixels.size(), b.pixels.size()) < fragment_points &&
                           (a_smaller ? WithinFootprint(a, b) : WithinFootprint(b, a));
     const bool same_colour = (Chroma(a.mean_rgb) - Chroma(b.mean_rgb)).norm() < kChromaAgreement;
-    if (fragment || (same_colour && !StandsOn(a, b) && !StandsOn(b, a))) {
+    if (fragment || (same_colour && share_footprint(a, b) && !StandsOn(a, b) && !StandsOn(b, a))) {
       groups.Join(pair.first, pair.second);
     }
   }

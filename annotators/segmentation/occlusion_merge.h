@@ -39,7 +39,9 @@ void MergeOccludedParts(const OrganizedCloud& cloud, size_t min_points,
 
 /// Joins parts that touch along a concave crease (depth-continuous neighbours with different
 /// parts) when they are one object cut by its own concavity — the inside of a bowl or mug against
-/// its outside: their chromaticities agree, or one of them is a fragment smaller than
+/// its outside: their chromaticities agree (and, for parts of a product's width, their footprints
+/// nearly share a centre, which two bottles touching one behind the other in a row do not), or one
+/// of them is a fragment smaller than
 /// `fragment_points` sharing a long boundary that widens the other's footprint (RMS radius) by at
 /// most 1 cm (a shelf's separator running past a can does not). Stacked boxes of different print
 /// stay apart, and so does a part standing on another of its colour (a white bowl on a white

@@ -5,6 +5,7 @@ sherlock_test(convex_polygon_test SOURCES common/convex_polygon_test.cc
               LIBS sherlock::annotators opencv_core opencv_imgproc)
 sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
               segmentation/synthetic_supports_test.cc
+              segmentation/occlusion_merge_test.cc
               LIBS sherlock::annotators)
 sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
               LIBS sherlock::annotators)
