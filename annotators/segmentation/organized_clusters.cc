@@ -62,12 +62,14 @@ bool SeenFromBelow(const SupportPlane& plane, const NormalMap& normals, const Ei
 // the spread across, and it runs away from the camera (within 45 degrees of the view's direction
 // on the support; a box seen face-on, only its front in view, has a line of a footprint too, but
 // across the view). Objects that low and that thin lie flat
-// (cutlery), which the height test has dropped already.
+// (cutlery), which the height test has dropped already; a spoon lying along the view spreads
+// just over 1 cm across. A blob of 69 px off a separator (seed 112) is no plate, and no object.
 constexpr float kPlateHeight_m = 0.07f;
 constexpr float kPlateSpread_m = 0.01f;
 constexpr float kPlateLength_m = 0.02f;
-constexpr float kPlateAspect = 3.f;   // along / across, at least
-constexpr double kPieceShare = 0.05;  // smaller pieces (a few stray pixels) say nothing
+constexpr float kPlateAspect = 3.f;     // along / across, at least
+constexpr double kPieceShare = 0.05;    // smaller pieces (a few stray pixels) say nothing,
+constexpr size_t kStrayPiece_px = 100;  // nor do pieces this small
 
 bool PlateAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support,
                        const std::vector<int32_t>& piece) {
@@ -136,13 +138,84 @@ bool PlatesAlongTheView(const OrganizedCloud& cloud, const SupportPlane& support
   }
   size_t plates = 0;
   for (const auto& piece : pieces) {
-    if (static_cast<double>(piece.size()) < kPieceShare * static_cast<double>(pixels.size())) {
+    if (piece.size() < kStrayPiece_px ||
+        static_cast<double>(piece.size()) < kPieceShare * static_cast<double>(pixels.size())) {
       continue;
     }
     if (!PlateAlongTheView(cloud, support, piece)) return false;
     ++plates;
   }
   return plates > 0;
+}
+
+// A support's backdrop: the part of a shelf's back panel seen between the products of a floor,
+// whose top the floor above hides (a plate some 20 cm tall standing on the floor, its outline all
+// depth jumps and the floor). It is one vertical plane: of the part's points (a sample of them)
+// higher than kPlateHeight_m (below, the floor's edge in front of it or the foot of a separator
+// joined to it would count), kBackdropVerticalShare and more face sideways (|normal . up| under
+// kBackdropLevel), their normals agree (the length of the mean of their unit directions on the
+// support at least kBackdropAgreement: a bottle's arc has less) and they spread across their plane
+// (sd) under kBackdropSpread_m. It stands at the far edge of what is seen of its support: behind it
+// (away from the way it faces) the support's hull ends within kBackdropBehind_m of its points'
+// centre, which lies within the hull (or kBackdropAhead_m beyond it). A product is thicker than
+// that: its front face is 6 cm and more in front of the panel it is pushed against, and the floor
+// beside it runs on behind it. A box seen face-on with its back to the support's far edge, its top
+// out of view, would pass the test; a box showing its level top (HasTop) is kept by the caller.
+constexpr float kBackdropLevel = 0.3f;
+constexpr double kBackdropVerticalShare = 0.7;
+constexpr float kBackdropAgreement = 0.85f;
+constexpr float kBackdropSpread_m = 0.02f;
+constexpr float kBackdropBehind_m = 0.02f;
+constexpr float kBackdropAhead_m = 0.01f;
+
+// Whether `q` lies in the convex polygon `hull` (counter-clockwise).
+bool InConvexPolygon(const std::vector<Eigen::Vector2f>& hull, const Eigen::Vector2f& q) {
+  if (hull.size() < 3) return false;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2f e = hull[(i + 1) % hull.size()] - hull[i], d = q - hull[i];
+    if (e.x() * d.y() - e.y() * d.x() < 0.f) return false;
+  }
+  return true;
+}
+
+bool SupportsBackdrop(const OrganizedCloud& cloud, const NormalMap& normals,
+                      const SupportPlane& support, const std::vector<int32_t>& pixels) {
+  const size_t step = std::max<size_t>(1, pixels.size() / 500);
+  Eigen::Vector2f facing = Eigen::Vector2f::Zero(), centre = Eigen::Vector2f::Zero();
+  std::vector<Eigen::Vector2f> uvs;
+  uvs.reserve(pixels.size() / step + 1);
+  size_t count = 0;
+  for (size_t k = 0; k < pixels.size(); k += step) {
+    const Eigen::Vector3f& p = cloud.points_C[pixels[k]];
+    const Eigen::Vector3f& n = normals.normals_C[pixels[k]];
+    if (!OrganizedCloud::Valid(p) || n.z() != n.z() || support.HeightOf(p) < kPlateHeight_m) {
+      continue;
+    }
+    ++count;
+    if (std::abs(n.dot(support.normal_C)) >= kBackdropLevel) continue;
+    const Eigen::Vector2f sideways(n.dot(support.axis_u_C), n.dot(support.axis_v_C));
+    facing += sideways.normalized();
+    uvs.push_back(support.PlaneCoordinates(p));
+    centre += uvs.back();
+  }
+  if (uvs.size() < 10 ||
+      static_cast<double>(uvs.size()) < kBackdropVerticalShare * static_cast<double>(count) ||
+      facing.norm() < kBackdropAgreement * static_cast<float>(uvs.size())) {
+    return false;
+  }
+  const Eigen::Vector2f behind = -facing.normalized();
+  centre /= static_cast<float>(uvs.size());
+  double sum = 0., square = 0.;
+  for (const Eigen::Vector2f& uv : uvs) {
+    const double s = (uv - centre).dot(behind);
+    sum += s;
+    square += s * s;
+  }
+  const double n_uv = static_cast<double>(uvs.size());
+  const double spread = std::sqrt(std::max(0., square / n_uv - (sum / n_uv) * (sum / n_uv)));
+  if (spread >= kBackdropSpread_m) return false;
+  return InConvexPolygon(support.hull_uv_m, centre - kBackdropAhead_m * behind) &&
+         !InConvexPolygon(support.hull_uv_m, centre + kBackdropBehind_m * behind);
 }
 
 // The 10th percentile of a part's heights above `plane`: where its lowest points are, robust to
@@ -558,6 +631,13 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     if (PlatesAlongTheView(*cloud, planes->planes[part.support], part)) continue;
     if (ContinuesBeyondSupport(part, candidates_of)) continue;
+    // Boards seen from below show no floor behind what stands on them: their hull is the strip of
+    // their front edge.
+    if (!from_below[part.support] &&
+        SupportsBackdrop(*cloud, *normals, planes->planes[part.support], part.pixels) &&
+        !HasTop(part)) {
+      continue;
+    }
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;
     cluster.source = "OrganizedClusters";

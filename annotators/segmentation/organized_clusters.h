@@ -17,7 +17,9 @@ namespace sherlock {
 /// of one object split by a nearer occluder are joined when, row by row, everything between them is
 /// in front of both and their colours and heights agree (ClusterMerger in the .cc). A part whose
 /// lowest points lie above a board seen from below (a shelf floor above the camera: its inliers
-/// face down) and over it stands on that board, not on the support beneath it.
+/// face down) and over it stands on that board, not on the support beneath it. A part that is one
+/// vertical plane standing where what is seen of its support ends, with no level top, is the
+/// support's backdrop (a shelf's back panel seen between the products), not an object.
 ///
 /// Inputs: views cloud, normals, planes, rgb. Outputs: hypotheses with a Cluster annotation.
 /// Thread-safety: Process() is reentrant.

@@ -7,6 +7,8 @@ sherlock_test(segmentation_test SOURCES segmentation/mosd_segmentation_test.cc
               segmentation/synthetic_supports_test.cc
               segmentation/occlusion_merge_test.cc
               LIBS sherlock::annotators)
+sherlock_test(organized_clusters_test SOURCES segmentation/organized_clusters_test.cc
+              LIBS sherlock::annotators)
 sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
               LIBS sherlock::annotators)
 sherlock_test(synthetic_scenes_test SOURCES pipeline/synthetic_scenes_test.cc
