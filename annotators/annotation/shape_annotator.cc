@@ -1,8 +1,13 @@
 #include "annotators/annotation/shape_annotator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "annotators/common/support_of.h"
 #include "engine/cas/annotations.h"
@@ -12,6 +17,44 @@ namespace sherlock {
 namespace {
 
 constexpr size_t kMaxPoints = 400;
+
+// The fits count their inliers four points at a time with GCC/Clang vector extensions (SSE2 on
+// x86-64, NEON on arm64, plain code elsewhere). Each lane does exactly the scalar arithmetic of
+// the per-point test (Eigen's for these 2-vectors: x then y, no fused multiply-add), so the counts
+// are those of a loop over the points.
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+
+F4 Splat(float v) { return F4{v, v, v, v}; }
+F4 Abs(F4 v) { return std::bit_cast<F4>(std::bit_cast<I4>(v) & 0x7fffffff); }
+#if defined(__SSE2__)
+F4 Sqrt(F4 v) { return _mm_sqrt_ps(v); }
+#else
+F4 Sqrt(F4 v) { return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])}; }
+#endif
+int Lanes(I4 mask) { return -(mask[0] + mask[1] + mask[2] + mask[3]); }  // true lanes are -1
+
+// The points and their normals, four to a block; `in` marks the lanes that hold a point (the last
+// block's padding is zero and out). BestLine narrows `in` to the points not yet used.
+struct Blocks {
+  std::vector<F4> x, y, nx, ny;
+  std::vector<I4> in;
+  bool has_normals = false;
+
+  Blocks(const std::vector<Eigen::Vector2f>& uv, const std::vector<Eigen::Vector2f>& normals)
+      : has_normals(!normals.empty()) {
+    const size_t n = (uv.size() + 3) / 4;
+    x.assign(n, Splat(0.f)), y.assign(n, Splat(0.f)), nx.assign(n, Splat(0.f));
+    ny.assign(n, Splat(0.f)), in.assign(n, I4{0, 0, 0, 0});
+    for (size_t k = 0; k < uv.size(); ++k) {
+      x[k / 4][k % 4] = uv[k].x(), y[k / 4][k % 4] = uv[k].y(), in[k / 4][k % 4] = -1;
+      if (has_normals) nx[k / 4][k % 4] = normals[k].x(), ny[k / 4][k % 4] = normals[k].y();
+    }
+  }
+  void Unused(const std::vector<char>& used) {
+    for (size_t k = 0; k < used.size(); ++k) in[k / 4][k % 4] = used[k] ? 0 : -1;
+  }
+};
 
 bool Circle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
             Eigen::Vector2f& center, float& radius) {
@@ -49,11 +92,13 @@ bool Agrees(const std::vector<Eigen::Vector2f>& normals, size_t k, const Eigen::
 }
 
 size_t BestLine(const std::vector<Eigen::Vector2f>& uv, const std::vector<Eigen::Vector2f>& normals,
-                std::vector<char>& used, float inlier, int iterations, std::mt19937& rng,
-                const Eigen::Vector2f* across, Eigen::Vector2f& normal) {
+                Blocks& blocks, std::vector<char>& used, float inlier, int iterations,
+                std::mt19937& rng, const Eigen::Vector2f* across, Eigen::Vector2f& normal) {
   static const float kMinNormalCos = CosOfDeg(kLineNormalDeg);
   static const float kMaxCos = std::sin(kCornerToleranceDeg * static_cast<float>(M_PI) / 180.f);
   std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
+  blocks.Unused(used);
+  const F4 in_dist = Splat(inlier), min_cos = Splat(kMinNormalCos);
   size_t best = 0;
   Eigen::Vector2f best_p = Eigen::Vector2f::Zero(), best_n = Eigen::Vector2f::Zero();
   for (int it = 0; it < iterations; ++it) {
@@ -63,12 +108,13 @@ size_t BestLine(const std::vector<Eigen::Vector2f>& uv, const std::vector<Eigen:
     if (dir.norm() < 1e-4f) continue;
     const Eigen::Vector2f n = Eigen::Vector2f(-dir.y(), dir.x()).normalized();
     if (across != nullptr && std::abs(n.dot(*across)) > kMaxCos) continue;
+    // Per point: !used[k] && |n.(uv[k] - uv[i])| < inlier && Agrees(normals, k, n, ...).
+    const F4 n0 = Splat(n.x()), n1 = Splat(n.y()), p0 = Splat(uv[i].x()), p1 = Splat(uv[i].y());
     size_t count = 0;
-    for (size_t k = 0; k < uv.size(); ++k) {
-      count += (!used[k] && std::abs(n.dot(uv[k] - uv[i])) < inlier &&
-                Agrees(normals, k, n, kMinNormalCos))
-                   ? 1
-                   : 0;
+    for (size_t b = 0; b < blocks.x.size(); ++b) {
+      I4 ok = blocks.in[b] & (Abs(n0 * (blocks.x[b] - p0) + n1 * (blocks.y[b] - p1)) < in_dist);
+      if (blocks.has_normals) ok &= Abs(blocks.nx[b] * n0 + blocks.ny[b] * n1) >= min_cos;
+      count += static_cast<size_t>(Lanes(ok));
     }
     if (count > best) best = count, best_p = uv[i], best_n = n;
   }
@@ -93,20 +139,25 @@ ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vect
   std::mt19937 rng(seed);
   std::uniform_int_distribution<size_t> pick(0, uv.size() - 1);
   const float inlier = static_cast<float>(inlier_m);
+  Blocks blocks(uv, normals);
+  const F4 in_dist = Splat(inlier), min_cos = Splat(kMinRadialCos);
   size_t best = 0;
   for (int it = 0; it < iterations; ++it) {
     Eigen::Vector2f center;
     float radius;
     if (!Circle(uv[pick(rng)], uv[pick(rng)], uv[pick(rng)], center, radius)) continue;
     if (radius < 0.01f || radius > 0.3f) continue;
+    // Per point, r = uv[k] - center and d = |r|: |d - radius| < inlier && d > 0 &&
+    // Agrees(normals, k, r / d, ...).
+    const F4 c0 = Splat(center.x()), c1 = Splat(center.y()), rad = Splat(radius);
     size_t count = 0;
-    for (size_t k = 0; k < uv.size(); ++k) {
-      const Eigen::Vector2f r = uv[k] - center;
-      const float d = r.norm();
-      count +=
-          (std::abs(d - radius) < inlier && d > 0.f && Agrees(normals, k, r / d, kMinRadialCos))
-              ? 1
-              : 0;
+    for (size_t b = 0; b < blocks.x.size(); ++b) {
+      const F4 r0 = blocks.x[b] - c0, r1 = blocks.y[b] - c1;
+      const F4 d = Sqrt(r0 * r0 + r1 * r1);
+      I4 ok = blocks.in[b] & (Abs(d - rad) < in_dist) & (d > Splat(0.f));
+      if (blocks.has_normals)
+        ok &= Abs(blocks.nx[b] * (r0 / d) + blocks.ny[b] * (r1 / d)) >= min_cos;
+      count += static_cast<size_t>(Lanes(ok));
     }
     if (count > best) best = count, fits.circle_radius_m = radius;
   }
@@ -114,9 +165,11 @@ ShapeAnnotator::Fits ShapeAnnotator::FitPrimitives(const std::vector<Eigen::Vect
   fits.circle = static_cast<double>(best) / n;
   std::vector<char> used(uv.size(), 0);
   Eigen::Vector2f first_n, second_n;
-  const size_t first = BestLine(uv, normals, used, inlier, iterations, rng, nullptr, first_n);
+  const size_t first =
+      BestLine(uv, normals, blocks, used, inlier, iterations, rng, nullptr, first_n);
   const size_t second =
-      first > 0 ? BestLine(uv, normals, used, inlier, iterations, rng, &first_n, second_n) : 0;
+      first > 0 ? BestLine(uv, normals, blocks, used, inlier, iterations, rng, &first_n, second_n)
+                : 0;
   fits.lines = static_cast<double>(first + second) / n;
   return fits;
 }

@@ -9,8 +9,8 @@
 //     (that many frames and iterations of each pipeline instead of a minimum time: instruction
 //     counts per annotator that do not depend on the machine's load)
 //   SHERLOCK_BENCH_DIGEST=1 continuous_pipeline_bench
-//     (no timing: runs each frame once and prints a digest of its support planes and hypotheses,
-//     so that a speed change can be shown to leave the segmentation bit-identical)
+//     (no timing: runs each frame once and prints a digest of its support planes, hypotheses and
+//     their annotations, so that a speed change can be shown to leave them bit-identical)
 
 #include <benchmark/benchmark.h>
 
@@ -104,6 +104,10 @@ class Digest {
     Add(values.size());
     for (const T& v : values) Add(v);
   }
+  void AddText(const std::string& text) {
+    Add(text.size());
+    for (char c : text) Add(c);
+  }
   uint64_t value() const { return hash_; }
 
  private:
@@ -111,7 +115,8 @@ class Digest {
 };
 
 // The normals, every support plane (normal, offset, hull, inliers) and every hypothesis (pixels,
-// centroid, colour shares and histogram) of each frame, hashed; prints one line per frame and the
+// centroid, colour shares and histogram, box, size and shape with their scores) of each frame,
+// hashed; prints one line per frame and the
 // digest of all.
 int PrintDigests() {
   auto spec =
@@ -152,6 +157,20 @@ int PrintDigests() {
       }
       if (const ColorHistogram* histogram = hyp.Get<ColorHistogram>())
         frame.AddAll(histogram->bins);
+      if (const Geometry* geometry = hyp.Get<Geometry>()) {
+        frame.Add(geometry->center_C);
+        frame.Add(geometry->orientation_C.coeffs());
+        frame.Add(geometry->extent_m);
+      }
+      if (const SemanticSize* size = hyp.Get<SemanticSize>()) {
+        frame.AddText(size->size);
+        for (const auto& [word, share] : size->scores) frame.AddText(word), frame.Add(share);
+      }
+      if (const Shape* shape = hyp.Get<Shape>()) {
+        frame.AddText(shape->shape);
+        for (const auto& [word, score] : shape->scores) frame.AddText(word), frame.Add(score);
+        frame.Add(shape->confidence);
+      }
     }
     std::printf("frame %2zu: %zu planes (%zu inliers), %zu hypotheses (%zu px), digest %016llx\n",
                 f, planes->planes.size(), inliers, cas.hypotheses().size(), pixels,
