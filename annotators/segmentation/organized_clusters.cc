@@ -8,6 +8,7 @@
 
 #include "annotators/common/union_find.h"
 #include "annotators/segmentation/occlusion_merge.h"
+#include "annotators/segmentation/support_inliers.h"
 #include "engine/cas/annotations.h"
 #include "engine/cas/views.h"
 
@@ -631,6 +632,7 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     if (part.footprint_radius_m > max_footprint_radius_m_) continue;
     if (PlatesAlongTheView(*cloud, planes->planes[part.support], part)) continue;
     if (ContinuesBeyondSupport(part, candidates_of)) continue;
+    if (MostlyOnAnotherSupport(part.pixels, part.support, inlier_of)) continue;
     // Boards seen from below show no floor behind what stands on them: their hull is the strip of
     // their front edge.
     if (!from_below[part.support] &&

@@ -64,9 +64,11 @@ using testing::ContinuousPipeline;
 // Session 10: the held-out seeds are twenty (9001-9020; 0.99 of three seeds' 96 objects allowed no
 // error), and size is not scored for an object whose common boundary with another one the view
 // does not show (a tea box with those behind it in its row, flush): recall 0.995, precision 0.980,
-// size 0.983.
-constexpr double kRecallFloor = 0.99, kPrecisionFloor = 0.975, kShapeFloor = 0.99,
-                 kSizeFloor = 0.975;
+// size 0.983. The back panel seen between the lowest floor's bottles is no object, nor the end of
+// a floor cut off from the rest of it, nor touching bottles one behind the other joined at a
+// crease, and a neck may begin 3 cm below its body's top: precision 0.992, size 0.990. The floors
+// are the issue's targets.
+constexpr double kRecallFloor = 0.99, kPrecisionFloor = 0.99, kShapeFloor = 0.99, kSizeFloor = 0.98;
 
 // Expects every object whose id begins with `prefix` (the scene's "can#", "tea#", ...) to be
 // found, naming the seed and the cause of each miss; returns how many there were.
@@ -93,11 +95,10 @@ TEST(SyntheticScenes, ObjectsAndAttributes) {
   ASSERT_TRUE(report.ok()) << report.status();
   std::printf("%s", FormatSyntheticReport(*report, true).c_str());
   ASSERT_GT(report->objects.size(), 0u);
-  // The issue's target is 0.99 / 0.98: recall and colour, shape meet it; precision and size not
-  // yet. What is left is on the shelf: the back panel seen between the bottles of its lowest
-  // floor and a side panel taken for products, pieces of back-row bottles, and the single tea box
-  // of the third facing joined to the boxes behind the one beside it (`--details` says what each
-  // wrong size's hypothesis also holds).
+  // The issue's targets, 0.99 / 0.98, are met. What is left is on the shelf: a side panel taken
+  // for products, a separator joined to the back panel behind it, pieces of back-row bottles, and
+  // tea boxes joined to the boxes of the facing beside them (`--details` says what each wrong
+  // size's hypothesis also holds).
   EXPECT_GE(report->recall(), kRecallFloor);
   EXPECT_GE(report->precision(), kPrecisionFloor);
   EXPECT_GE(report->color_share(), 0.98);

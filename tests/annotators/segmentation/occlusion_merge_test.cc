@@ -44,6 +44,26 @@ TEST(OcclusionMerge, BottlesOneBehindTheOtherStayApart) {
   EXPECT_GE(detergents, 5);  // the front bottles of the facings in view
 }
 
+// A bottle's neck and cap, cut from its body by the depth jump at the shoulder, crown it even when
+// the neck's lowest pixels lie 2.2 cm below the body's highest, on the shoulder's slope: on check
+// seed 196 the front bottle of the shelf's first facing (detergent#0, 28 cm, its cap in view) came
+// out 20 cm tall, "medium", with its neck a hypothesis of its own.
+TEST(OcclusionMerge, ANeckBeginningOnTheShouldersSlopeCrownsItsBottle) {
+  auto pipeline = testing::ContinuousPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+  Executor executor;
+  auto report = EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, {196});
+  ASSERT_TRUE(report.ok()) << report.status();
+  const SyntheticObjectResult* bottle = nullptr;
+  for (const SyntheticObjectResult& object : report->objects) {
+    if (object.id == "detergent#0") bottle = &object;
+  }
+  ASSERT_NE(bottle, nullptr) << "detergent#0 is no longer counted on seed 196";
+  ASSERT_TRUE(bottle->found) << bottle->miss_reason;
+  ASSERT_TRUE(bottle->size_scored());
+  EXPECT_EQ(bottle->size, "big");
+}
+
 // A part most of whose pixels are inliers of another support is that support's surface: the right
 // end of shelf floor 1 (seeds 104 and 121), within the hull of floor 0 and 40 cm above it.
 TEST(SupportInliers, APartMostlyOnAnotherSupportIsThatSupport) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,25 @@ TEST(OrganizedClusters, SeparatorsOnTheLowestFloorAreNoObjects) {
         << " px, low on the lowest floor";
   }
   ExpectBottlesFound(*report, {"detergent#4", "detergent#5"}, seeds.size());
+}
+
+// The right end of shelf floor 1 (z 0.5), cut off from the rest of the floor's candidates by the
+// products and separators on it, lies within the hull of floor 0 and 40 cm above it, under
+// max_height_m: it stood as a "furniture" hypothesis at (0.45 0.18 0.50) on seeds 104 and 121,
+// though nearly all of its pixels are floor 1's inliers (MostlyOnAnotherSupport). The cereal boxes
+// standing on that floor are still found.
+TEST(OrganizedClusters, AnotherSupportsSurfaceIsNoObject) {
+  const std::vector<uint64_t> seeds = {104, 121};
+  auto report = OnShelf(seeds);
+  ASSERT_TRUE(report.ok()) << report.status();
+  for (const SyntheticExtraHypothesis& extra : report->extras) {
+    const Eigen::Vector3d& c = extra.centroid_W;
+    EXPECT_FALSE(std::abs(c.z() - 0.5) < 0.03)
+        << "seed " << extra.seed << ": a hypothesis at (" << c.transpose() << "), " << extra.pixels
+        << " px, shows " << extra.shows << " at the level of floor 1";
+  }
+  ExpectBottlesFound(*report, {"cereal#0", "cereal#1", "cereal#2", "cereal#3", "cereal#4"},
+                     seeds.size());
 }
 
 }  // namespace
