@@ -23,18 +23,25 @@ inline Result<Pipeline> ContinuousPipeline() {
   return Pipeline::Build(BuiltinRegistry(), *spec);
 }
 
-/// The continuous pipeline on the built-in `scenes` rendered with kSyntheticTuningSeeds, scored
-/// under the default VisibilityRule; `inspect`, when given, sees each frame's Cas.
-inline Result<SyntheticReport> OnTuningSeeds(
-    const std::vector<std::string>& scenes,
+/// The continuous pipeline on the built-in `scenes` rendered with `seeds`, scored under the
+/// default VisibilityRule; `inspect`, when given, sees each frame's Cas.
+inline Result<SyntheticReport> OnSeeds(
+    const std::vector<std::string>& scenes, const std::vector<uint64_t>& seeds,
     const std::function<void(const std::string&, uint64_t, const Cas&)>& inspect = nullptr) {
   auto pipeline = ContinuousPipeline();
   if (!pipeline.ok()) return pipeline.status();
   Executor executor;
-  return EvaluateSynthetic(
-      *pipeline, executor, scenes,
+  return EvaluateSynthetic(*pipeline, executor, scenes, seeds, VisibilityRule{}, inspect);
+}
+
+/// OnSeeds with kSyntheticTuningSeeds.
+inline Result<SyntheticReport> OnTuningSeeds(
+    const std::vector<std::string>& scenes,
+    const std::function<void(const std::string&, uint64_t, const Cas&)>& inspect = nullptr) {
+  return OnSeeds(
+      scenes,
       std::vector<uint64_t>(std::begin(kSyntheticTuningSeeds), std::end(kSyntheticTuningSeeds)),
-      VisibilityRule{}, inspect);
+      inspect);
 }
 
 }  // namespace sherlock::testing

@@ -9,7 +9,6 @@
 
 #include "annotators/evaluation/synthetic_evaluation.h"
 #include "annotators/segmentation/support_inliers.h"
-#include "engine/pipeline/executor.h"
 #include "tests/annotators/synthetic_tuning.h"
 
 namespace sherlock {
@@ -22,10 +21,7 @@ namespace {
 // bottle's diameter apart; a bowl's inside and outside share one. No detergent fragment is an
 // extra hypothesis there, every counted bottle is found and none is sized wrong.
 TEST(OcclusionMerge, BottlesOneBehindTheOtherStayApart) {
-  auto pipeline = testing::ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, {105});
+  auto report = testing::OnSeeds({"supermarket-shelf"}, {105});
   ASSERT_TRUE(report.ok()) << report.status();
   for (const SyntheticExtraHypothesis& extra : report->extras) {
     EXPECT_EQ(extra.shows.rfind("detergent", 0), std::string::npos)
@@ -49,10 +45,7 @@ TEST(OcclusionMerge, BottlesOneBehindTheOtherStayApart) {
 // seed 196 the front bottle of the shelf's first facing (detergent#0, 28 cm, its cap in view) came
 // out 20 cm tall, "medium", with its neck a hypothesis of its own.
 TEST(OcclusionMerge, ANeckBeginningOnTheShouldersSlopeCrownsItsBottle) {
-  auto pipeline = testing::ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  Executor executor;
-  auto report = EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, {196});
+  auto report = testing::OnSeeds({"supermarket-shelf"}, {196});
   ASSERT_TRUE(report.ok()) << report.status();
   const SyntheticObjectResult* bottle = nullptr;
   for (const SyntheticObjectResult& object : report->objects) {

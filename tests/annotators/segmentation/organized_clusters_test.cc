@@ -9,19 +9,13 @@
 #include <vector>
 
 #include "annotators/evaluation/synthetic_evaluation.h"
-#include "engine/pipeline/executor.h"
 #include "tests/annotators/synthetic_tuning.h"
 
 namespace sherlock {
 namespace {
 
-using testing::ContinuousPipeline;
-
 Result<SyntheticReport> OnShelf(const std::vector<uint64_t>& seeds) {
-  auto pipeline = ContinuousPipeline();
-  if (!pipeline.ok()) return pipeline.status();
-  Executor executor;
-  return EvaluateSynthetic(*pipeline, executor, {"supermarket-shelf"}, seeds);
+  return testing::OnSeeds({"supermarket-shelf"}, seeds);
 }
 
 // Expects the front bottle of each named detergent facing counted and found on every seed.
