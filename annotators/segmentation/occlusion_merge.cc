@@ -142,6 +142,13 @@ bool WithinFootprint(const ClusterPart& fragment, const ClusterPart& host) {
   return JointRadius(fragment, host) <= host.footprint_radius_m + kMaxFragmentGrowth_m;
 }
 
+// The footprints of `a` and `b` nearly share a centre: closer than kFootprintShare of their summed
+// RMS radii (the inside of a bowl and its outside).
+bool FootprintsShareACentre(const ClusterPart& a, const ClusterPart& b) {
+  return (a.footprint_uv_m - b.footprint_uv_m).norm() <=
+         kFootprintShare * (a.footprint_radius_m + b.footprint_radius_m);
+}
+
 // `upper` crowns `lower`: it begins where `lower` ends, is narrower and its footprint is centred
 // over `lower`'s: a bottle's neck and cap above its shoulder, cut from the body by the depth jump
 // at the shoulder.
@@ -428,8 +435,7 @@ void MergeCreaseFragments(const OrganizedCloud& cloud, float depth_jump_1m_m,
   constexpr float kMaxProductRadius_m = 0.05f;
   auto share_footprint = [](const ClusterPart& a, const ClusterPart& b) {
     return std::max(a.footprint_radius_m, b.footprint_radius_m) >= kMaxProductRadius_m ||
-           (a.footprint_uv_m - b.footprint_uv_m).norm() <
-               kFootprintShare * (a.footprint_radius_m + b.footprint_radius_m);
+           FootprintsShareACentre(a, b);
   };
   UnionFind groups(static_cast<int>(parts.size()));
   for (const auto& [pair, count] : shared) {
@@ -488,8 +494,7 @@ void MergeSharedFootprints(const OrganizedCloud& cloud, float vertical_overlap_m
       if (overlap < vertical_overlap_m) continue;
       // Rims are level: the inside and outside of a bowl or mug end at the same height.
       if (std::abs(pa.top_height_m - pb.top_height_m) > kRimAgreement_m) continue;
-      const float radii = pa.footprint_radius_m + pb.footprint_radius_m;
-      if ((pa.footprint_uv_m - pb.footprint_uv_m).norm() > kFootprintShare * radii) continue;
+      if (!FootprintsShareACentre(pa, pb)) continue;
       // The inside of a bowl is seen through its opening, between the columns of its outside;
       // two products side by side with level tops are seen next to each other.
       stale.RefreshIfStale(cloud, parts, a);

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "annotators/common/convex_polygon.h"
 #include "annotators/common/union_find.h"
 #include "annotators/segmentation/occlusion_merge.h"
 #include "annotators/segmentation/support_inliers.h"
@@ -169,16 +170,6 @@ constexpr float kBackdropSpread_m = 0.02f;
 constexpr float kBackdropBehind_m = 0.02f;
 constexpr float kBackdropAhead_m = 0.01f;
 
-// Whether `q` lies in the convex polygon `hull` (counter-clockwise).
-bool InConvexPolygon(const std::vector<Eigen::Vector2f>& hull, const Eigen::Vector2f& q) {
-  if (hull.size() < 3) return false;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2f e = hull[(i + 1) % hull.size()] - hull[i], d = q - hull[i];
-    if (e.x() * d.y() - e.y() * d.x() < 0.f) return false;
-  }
-  return true;
-}
-
 bool SupportsBackdrop(const OrganizedCloud& cloud, const NormalMap& normals,
                       const SupportPlane& support, const std::vector<int32_t>& pixels) {
   const size_t step = std::max<size_t>(1, pixels.size() / 500);
@@ -215,8 +206,13 @@ bool SupportsBackdrop(const OrganizedCloud& cloud, const NormalMap& normals,
   const double n_uv = static_cast<double>(uvs.size());
   const double spread = std::sqrt(std::max(0., square / n_uv - (sum / n_uv) * (sum / n_uv)));
   if (spread >= kBackdropSpread_m) return false;
-  return InConvexPolygon(support.hull_uv_m, centre - kBackdropAhead_m * behind) &&
-         !InConvexPolygon(support.hull_uv_m, centre + kBackdropBehind_m * behind);
+  std::vector<cv::Point2f> hull;
+  for (const Eigen::Vector2f& v : support.hull_uv_m) hull.emplace_back(v.x(), v.y());
+  if (hull.size() < 3) return false;
+  const ConvexPolygon inside(hull);
+  const Eigen::Vector2f ahead = centre - kBackdropAhead_m * behind,
+                        beyond = centre + kBackdropBehind_m * behind;
+  return inside.InsideOrOn({ahead.x(), ahead.y()}) && !inside.InsideOrOn({beyond.x(), beyond.y()});
 }
 
 // The 10th percentile of a part's heights above `plane`: where its lowest points are, robust to
