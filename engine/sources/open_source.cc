@@ -64,12 +64,15 @@ Result<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input, b
   return UnknownLayout(input);
 }
 
-Result<std::shared_ptr<const Frame>> LoadOneFrame(const std::string& input) {
+Result<std::shared_ptr<const Frame>> LoadOneFrame(const std::string& input,
+                                                  std::optional<uint64_t> seed) {
   if (input.rfind(kScenePrefix, 0) == 0) {
     SHERLOCK_ASSIGN_OR_RETURN(Scene scene, LoadSceneInput(input.substr(sizeof(kScenePrefix) - 1)));
-    Frame frame = SceneRenderer::Render(scene, scene.DefaultCameraPose(), scene.seed);
+    Frame frame =
+        SceneRenderer::Render(scene, scene.DefaultCameraPose(), seed.value_or(scene.seed));
     return std::make_shared<const Frame>(std::move(frame));
   }
+  if (seed) return InvalidArgument("a render seed is for scene: inputs, not '" + input + "'");
   if (std::filesystem::path(input).extension() == ".rec") {
     // Unpaced: the first frame of a recording, at once.
     ReplayOptions options;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/base/result.h"
@@ -21,7 +23,10 @@ Result<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input, b
 
 /// Loads one frame from any input OpenFrameSource takes: the first frame of a sequence or
 /// recording, the default view of a scene (not the episode's first frame: the scene's own
-/// camera, with its ground truth).
-Result<std::shared_ptr<const Frame>> LoadOneFrame(const std::string& input);
+/// camera, with its ground truth), rendered with `seed` when given (else the scene's own), as
+/// `sherlock evaluate --synthetic --seeds` renders it. A seed for any other input is
+/// InvalidArgument.
+Result<std::shared_ptr<const Frame>> LoadOneFrame(const std::string& input,
+                                                  std::optional<uint64_t> seed = std::nullopt);
 
 }  // namespace sherlock

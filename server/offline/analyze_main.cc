@@ -15,8 +15,7 @@
 #include "annotators/register.h"
 #include "engine/cas/views.h"
 #include "engine/pipeline/executor.h"
-#include "engine/scene/builtin_scenes.h"
-#include "engine/scene/renderer.h"
+#include "engine/sources/open_source.h"
 #include "server/common/input.h"
 #include "server/common/paths.h"
 
@@ -129,18 +128,14 @@ std::string DefaultPipeline() {
   return std::filesystem::exists(PipelinePath("continuous")) ? "continuous" : "preprocessing";
 }
 
-// The input's frame; a built-in scene ("scene:<name>") rendered with `seed` when one is given, the
-// way `sherlock evaluate --synthetic --seeds` renders it.
+// The input's frame; a scene ("scene:<name>") rendered with `seed` when one is given.
 Result<std::shared_ptr<const Frame>> InputFrame(const std::string& input, int frame_index,
                                                 const std::optional<uint64_t>& seed) {
-  constexpr std::string_view kScene = "scene:";
   if (!seed) return LoadInputFrame(input, frame_index);
-  if (input.rfind(kScene, 0) != 0) {
+  if (input.rfind("scene:", 0) != 0) {
     return InvalidArgument("--seed is for scene:<name> inputs, not '" + input + "'");
   }
-  SHERLOCK_ASSIGN_OR_RETURN(Scene scene, LoadBuiltinScene(input.substr(kScene.size())));
-  return std::make_shared<const Frame>(
-      SceneRenderer::Render(scene, scene.DefaultCameraPose(), *seed));
+  return LoadOneFrame(input, seed);
 }
 
 int Fail(const Status& status) {
