@@ -1,6 +1,7 @@
 #include "annotators/preprocessing/organized_normals.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -213,11 +214,25 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   const Rect whole{0, 0, w, h};          // the image: written by the copy and by both box passes
   Plane px(0, w, h, radius, min_width, 0.f, whole), py(1, w, h, radius, min_width, 0.f, whole),
       pz(2, w, h, radius, min_width, 0.f, whole);
-  for (int y = 0; y < h; ++y) {
+  // Each pass below writes only its own rows, so bands of rows run on both cores (ParallelFor)
+  // and the result is that of one thread. A pass reads rows up to `radius` (or r) away, so it
+  // starts only once the pass before it is done.
+  constexpr int kBand = 32;  // rows per chunk
+  std::atomic<bool> stopped{false};
+  auto rows = [&](int from, int to, const auto& row) {
+    context.ParallelFor(from, to, kBand, [&](int y0, int y1) {
+      if (stopped.load(std::memory_order_relaxed) || context.ShouldStop()) {
+        stopped = true;
+        return;
+      }
+      for (int y = y0; y < y1; ++y) row(y);
+    });
+  };
+  rows(0, h, [&](int y) {
     const Eigen::Vector3f* p = cloud->points_C.data() + static_cast<size_t>(y) * w;
     float *X = px.Row(y), *Y = py.Row(y), *Z = pz.Row(y);
     for (int x = 0; x < w; ++x) X[x] = p[x].x(), Y[x] = p[x].y(), Z[x] = p[x].z();
-  }
+  });
   // Without smoothing these planes are the result: NaN where no normal is made.
   const float unset = radius > 0 ? 0.f : kNan;
   // The first pass writes rows and columns r..size-r-1.
@@ -225,40 +240,41 @@ Status OrganizedNormalsAnnotator::Process(Cas& cas, const RunContext& context) {
   Plane nx(3, w, h, radius, min_width, unset, inner), ny(4, w, h, radius, min_width, unset, inner),
       nz(5, w, h, radius, min_width, unset, inner);
   Plane z_of(6, w, h, radius, min_width, kNan, inner);
-  for (int y = r; y < h - r; ++y) {
-    if ((y & 31) == 0 && context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
+  rows(r, h - r, [&](int y) {
     FirstPassRow(px.Row(y), py.Row(y), pz.Row(y), w, r, px.stride(), ratio, nx.Row(y), ny.Row(y),
                  nz.Row(y), z_of.Row(y));
     // An image narrower than one vector between its borders: undo what landed past them.
     for (int x = std::max(r, w - r); x < r + kLanes; ++x) {
       nx.Row(y)[x] = ny.Row(y)[x] = nz.Row(y)[x] = z_of.Row(y)[x] = kNan;
     }
-  }
+  });
+  if (stopped) return Cancelled("OrganizedNormals: told to stop");
   if (radius > 0) {
     // Along rows into t*, then along columns back into n*. The column pass skips neighbours by
     // the depth of the row pass's valid normals.
     Plane tx(7, w, h, radius, min_width, 0.f, whole), ty(8, w, h, radius, min_width, 0.f, whole),
         tz(9, w, h, radius, min_width, 0.f, whole);
     Plane tz_of(10, w, h, radius, min_width, kNan, whole);
-    for (int y = 0; y < h; ++y) {
+    rows(0, h, [&](int y) {
       BoxRow(nx.Row(y), ny.Row(y), nz.Row(y), z_of.Row(y), w, radius, 1, ratio, tx.Row(y),
              ty.Row(y), tz.Row(y), pz.Row(y), tz_of.Row(y));
-    }
-    if (context.ShouldStop()) return Cancelled("OrganizedNormals: told to stop");
-    for (int y = 0; y < h; ++y) {
+    });
+    if (stopped) return Cancelled("OrganizedNormals: told to stop");
+    rows(0, h, [&](int y) {
       BoxRow(tx.Row(y), ty.Row(y), tz.Row(y), tz_of.Row(y), w, radius, tx.stride(), ratio,
              nx.Row(y), ny.Row(y), nz.Row(y));
-    }
+    });
   }
   auto normals = std::make_shared<NormalMap>();
   normals->width = w;
   normals->height = h;
   normals->normals_C.resize(static_cast<size_t>(w) * h);
-  for (int y = 0; y < h; ++y) {
+  rows(0, h, [&](int y) {
     Eigen::Vector3f* n = normals->normals_C.data() + static_cast<size_t>(y) * w;
     const float *X = nx.Row(y), *Y = ny.Row(y), *Z = nz.Row(y);
     for (int x = 0; x < w; ++x) n[x] = {X[x], Y[x], Z[x]};
-  }
+  });
+  if (stopped) return Cancelled("OrganizedNormals: told to stop");
   cas.SetView<NormalMap>(kNormalsView, std::move(normals));
   return Status::Ok();
 }

@@ -367,22 +367,27 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   const SupportPlane* const plane_list = planes->planes.data();
   const HullRaster* const hull_list = hulls.data();
   const Eigen::Vector3f* const points = pts.data();
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!OrganizedCloud::Valid(p)) continue;
-    float best = hi;
-    int8_t on = -1;
-    for (size_t s = 0; s < plane_count; ++s) {
-      if (below_list[s]) continue;
-      const SupportPlane& plane = plane_list[s];
-      const float height = plane.HeightOf(p);
-      if (height < lo || height >= best) continue;
-      if (!hull_list[s].Inside(plane.PlaneCoordinates(p))) continue;
-      best = height;
-      on = static_cast<int8_t>(s);
+  // Each pixel on its own, so bands of rows run on both cores; so do the creases below.
+  constexpr int kBand = 32;  // rows per chunk
+  int8_t* const support_of = support.data();
+  context.ParallelFor(0, h, kBand, [&](int y0, int y1) {
+    for (size_t i = static_cast<size_t>(y0) * w; i < static_cast<size_t>(y1) * w; ++i) {
+      const Eigen::Vector3f& p = points[i];
+      if (!OrganizedCloud::Valid(p)) continue;
+      float best = hi;
+      int8_t on = -1;
+      for (size_t s = 0; s < plane_count; ++s) {
+        if (below_list[s]) continue;
+        const SupportPlane& plane = plane_list[s];
+        const float height = plane.HeightOf(p);
+        if (height < lo || height >= best) continue;
+        if (!hull_list[s].Inside(plane.PlaneCoordinates(p))) continue;
+        best = height;
+        on = static_cast<int8_t>(s);
+      }
+      support_of[i] = on;
     }
-    support[i] = on;
-  }
+  });
   // The rows that hold candidates: the scans below skip the others.
   size_t first_candidate = n, last_candidate = 0;
   for (size_t i = 0; i < n; ++i) {
@@ -425,16 +430,26 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     const float len = d.norm();
     return len > 0.f && (nb - na).dot(d) < -concavity * len;
   };
-  for (int y = std::max(k, y_first); y < std::min(h - k, y_last + 1); ++y) {
-    for (int x = k; x < w - k; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      if (support[i] < 0) continue;
-      if (concave(i - k, i + k) ||
-          concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
-        crease[i - first_candidate] = 1;
-        pending.push_back(i);
+  {
+    const int crease_y0 = std::max(k, y_first), crease_y1 = std::min(h - k, y_last + 1);
+    // Each band's crease pixels apart, joined in band order: the scan order.
+    std::vector<std::vector<size_t>> band_pending(
+        static_cast<size_t>(std::max(0, crease_y1 - crease_y0) + kBand - 1) / kBand);
+    context.ParallelFor(crease_y0, crease_y1, kBand, [&](int y0, int y1) {
+      std::vector<size_t>& found = band_pending[(y0 - crease_y0) / kBand];
+      for (int y = y0; y < y1; ++y) {
+        for (int x = k; x < w - k; ++x) {
+          const size_t i = static_cast<size_t>(y) * w + x;
+          if (support[i] < 0) continue;
+          if (concave(i - k, i + k) ||
+              concave(i - static_cast<size_t>(k) * w, i + static_cast<size_t>(k) * w)) {
+            crease[i - first_candidate] = 1;
+            found.push_back(i);
+          }
+        }
       }
-    }
+    });
+    for (const auto& band : band_pending) pending.insert(pending.end(), band.begin(), band.end());
   }
   // 3. Connected components of the candidates off the creases.
   UnionFind components(static_cast<int>(span));
@@ -505,7 +520,13 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     parts[part].pixels.push_back(static_cast<int32_t>(i));
   }
   const auto rgb = cas.View<RgbImage>(kRgbView);
-  for (auto& part : parts) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
+  // Parts apart, on both cores (see step 1).
+  auto each_part = [&](const auto& body) {
+    context.ParallelFor(0, static_cast<int>(parts.size()), 1, [&](int p0, int p1) {
+      for (int p = p0; p < p1; ++p) body(parts[p]);
+    });
+  };
+  each_part([&](ClusterPart& part) { ComputePartStats(*cloud, rgb.get(), planes->planes, part); });
   if (merge_creases_) {
     std::vector<int32_t> part_of_pixel(n, -1);
     for (size_t p = 0; p < parts.size(); ++p) {
@@ -616,26 +637,37 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     }
     if (best >= 0) part.support = best;
   };
-  for (auto& part : parts) {
-    if (part.pixels.size() < static_cast<size_t>(min_points_)) continue;
+  // Whether a part is an object: each part is judged on its own (reading only the frame, the
+  // owners of the pixels and itself), so the parts are judged on both cores, and the objects are
+  // added in part order.
+  auto IsObject = [&](ClusterPart& part) {
+    if (part.pixels.size() < static_cast<size_t>(min_points_)) return false;
     ComputePartStats(*cloud, rgb.get(), planes->planes, part);  // of the merged part
     const int candidates_of = part.support;
     StandsOnBoard(part);
     // The stats are a function of the pixels and the support: they change only with the support.
     if (part.support != candidates_of) ComputePartStats(*cloud, rgb.get(), planes->planes, part);
     const float needed_m = static_cast<float>(min_object_height_m_);
-    if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) continue;
-    if (part.footprint_radius_m > max_footprint_radius_m_) continue;
-    if (PlatesAlongTheView(*cloud, planes->planes[part.support], part)) continue;
-    if (ContinuesBeyondSupport(part, candidates_of)) continue;
-    if (MostlyOnAnotherSupport(part.pixels, part.support, inlier_of)) continue;
+    if (RobustTop(*cloud, planes->planes[part.support], part, 2 * needed_m) < needed_m) {
+      return false;
+    }
+    if (part.footprint_radius_m > max_footprint_radius_m_) return false;
+    if (PlatesAlongTheView(*cloud, planes->planes[part.support], part)) return false;
+    if (ContinuesBeyondSupport(part, candidates_of)) return false;
+    if (MostlyOnAnotherSupport(part.pixels, part.support, inlier_of)) return false;
     // Boards seen from below show no floor behind what stands on them: their hull is the strip of
     // their front edge.
-    if (!from_below[part.support] &&
-        SupportsBackdrop(*cloud, *normals, planes->planes[part.support], part.pixels) &&
-        !HasTop(part)) {
-      continue;
-    }
+    return from_below[part.support] ||
+           !SupportsBackdrop(*cloud, *normals, planes->planes[part.support], part.pixels) ||
+           HasTop(part);
+  };
+  std::vector<char> is_object(parts.size(), 0);
+  context.ParallelFor(0, static_cast<int>(parts.size()), 1, [&](int p0, int p1) {
+    for (int p = p0; p < p1; ++p) is_object[p] = IsObject(parts[p]) ? 1 : 0;
+  });
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (!is_object[p]) continue;
+    ClusterPart& part = parts[p];
     Hypothesis& hyp = cas.AddHypothesis(std::move(part.pixels));
     Cluster cluster;
     cluster.source = "OrganizedClusters";

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 #if defined(__SSE2__)
 #include <xmmintrin.h>
 #endif
@@ -90,7 +91,7 @@ void ConeRow(float ax, float ay, float az, const float* x, const float* y, const
 // roughly upright. Modes are found greedily among up to 600 normals (12 degree cones). Which
 // normals share a cone is tested once per pair into bit rows, so each round counts a cone's free
 // members with popcounts instead of repeating every dot product.
-Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
+Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples, const RunContext& context) {
   const size_t stride = std::max<size_t>(1, samples.size() / 600);
   std::vector<Eigen::Vector3f> normals;
   for (size_t i = 0; i < samples.size(); i += stride) normals.push_back(samples[i].n_C);
@@ -101,9 +102,12 @@ Eigen::Vector3f EstimateUp(const std::vector<Sample>& samples) {
   for (size_t j = 0; j < n; ++j)
     x[j] = normals[j].x(), y[j] = normals[j].y(), z[j] = normals[j].z();
   std::vector<uint64_t> cone(n * words, 0);  // bit j of row i: normals i and j share a cone
-  for (size_t i = 0; i < n; ++i) {
-    ConeRow(x[i], y[i], z[i], x.data(), y.data(), z.data(), n, cos_cone, &cone[i * words]);
-  }
+  // Rows apart, on both cores.
+  context.ParallelFor(0, static_cast<int>(n), 64, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      ConeRow(x[i], y[i], z[i], x.data(), y.data(), z.data(), n, cos_cone, &cone[i * words]);
+    }
+  });
   std::vector<uint64_t> free_bits(words, ~uint64_t{0});  // not yet taken by a mode
   if (n % 64 != 0) free_bits.back() = (uint64_t{1} << (n % 64)) - 1;
   auto free_in_cone = [&](size_t i) {
@@ -244,7 +248,8 @@ template <typename CellPoint>
 bool JoinNearbyFragments(const std::vector<PlaneFit>& candidates,
                          const std::vector<Sample>& samples, float below_m,
                          const std::vector<int8_t>& cell_label, const CellPoint& cell_point,
-                         UnionFind& regions, const std::vector<std::vector<int>>& region_cells) {
+                         UnionFind& regions, const std::vector<std::vector<int>>& region_cells,
+                         const RunContext& context) {
   constexpr float kFragmentGap_m = 0.2f;
   struct Fragment {
     int root;
@@ -253,26 +258,41 @@ bool JoinNearbyFragments(const std::vector<PlaneFit>& candidates,
   };
   std::vector<Fragment> fragments;
   for (size_t root = 0; root < region_cells.size(); ++root) {
-    const auto& cells = region_cells[root];
-    if (cells.size() < kMinSamples / 2) continue;
-    std::vector<Eigen::Vector3f> members;
-    members.reserve(cells.size());
-    for (int c : cells) members.push_back(cell_point(c));
-    const int8_t l = cell_label[root];
-    fragments.push_back({static_cast<int>(root), l, HullInPlane(members, candidates[l].normal_C)});
+    if (region_cells[root].size() >= kMinSamples / 2) {
+      fragments.push_back({static_cast<int>(root), cell_label[root], {}});
+    }
   }
-  bool joined = false;
+  // Each fragment's hull on its own, on both cores.
+  context.ParallelFor(0, static_cast<int>(fragments.size()), 1, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) {
+      const auto& cells = region_cells[fragments[f].root];
+      std::vector<Eigen::Vector3f> members;
+      members.reserve(cells.size());
+      for (int c : cells) members.push_back(cell_point(c));
+      fragments[f].hull = HullInPlane(members, candidates[fragments[f].label].normal_C);
+    }
+  });
+  // The pairs are judged apart, on both cores, and joined in pair order.
+  std::vector<std::pair<int, int>> pairs;
   for (size_t a = 0; a < fragments.size(); ++a) {
     for (size_t b = a + 1; b < fragments.size(); ++b) {
-      if (fragments[a].label != fragments[b].label) continue;
-      if (HullGap(fragments[a].hull, fragments[b].hull) >= kFragmentGap_m) continue;
-      if (!GapIsOccluded(candidates[fragments[a].label], samples, below_m, fragments[a].hull,
-                         fragments[b].hull)) {
-        continue;
-      }
-      regions.Join(fragments[a].root, fragments[b].root);
-      joined = true;
+      if (fragments[a].label == fragments[b].label) pairs.emplace_back(a, b);
     }
+  }
+  std::vector<char> join(pairs.size(), 0);
+  context.ParallelFor(0, static_cast<int>(pairs.size()), 1, [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const Fragment& a = fragments[pairs[k].first];
+      const Fragment& b = fragments[pairs[k].second];
+      join[k] = HullGap(a.hull, b.hull) < kFragmentGap_m &&
+                GapIsOccluded(candidates[a.label], samples, below_m, a.hull, b.hull);
+    }
+  });
+  bool joined = false;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!join[k]) continue;
+    regions.Join(fragments[pairs[k].first].root, fragments[pairs[k].second].root);
+    joined = true;
   }
   return joined;
 }
@@ -376,7 +396,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     result->up_C = (X_WC->rotation().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
     result->up_from_pose = true;
   } else {
-    result->up_C = EstimateUp(samples);
+    result->up_C = EstimateUp(samples, context);
   }
   const float cos_tilt = std::cos(static_cast<float>(max_tilt_deg_) * kDegToRad);
   std::vector<PlaneFit> candidates;
@@ -454,7 +474,7 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     return nrm[static_cast<size_t>(y) * w + x];
   };
   if (JoinNearbyFragments(candidates, samples, 2.f * static_cast<float>(inlier_distance_m_),
-                          cell_label, cell_point, regions, region_cells)) {
+                          cell_label, cell_point, regions, region_cells, context)) {
     for (auto& cells : region_cells) cells.clear();
     for (int c = 0; c < gw * gh; ++c) {
       if (cell_label[c] >= 0) region_cells[regions.Find(c)].push_back(c);
@@ -521,30 +541,46 @@ Status SupportPlanesAnnotator::Process(Cas& cas, const RunContext& context) {
     cell_support[c] = support_of_root[regions.Find(c)];
     if (cell_support[c] >= 0) ++support_cells[cell_support[c]];
   }
-  for (size_t s = 0; s < planes.size(); ++s) {
-    planes[s].inlier_pixels.reserve(support_cells[s] * static_cast<size_t>(step) * step);
-  }
   // A pixel is an inlier when its label is its cell's: it lies on that candidate and on none
   // before it. Cells of no support are skipped whole; cell column gx holds the image columns
-  // gx * step .. (gx + 1) * step - 1 (gw = ceil(w / step)).
+  // gx * step .. (gx + 1) * step - 1 (gw = ceil(w / step)). Bands of rows run on both cores,
+  // each into inlier lists of its own, joined in band order (ascending pixels, as from one scan).
   const Eigen::Vector3f* const points = pts.data();
-  for (int y = 0; y < h; ++y) {
-    const int row_cell = std::min(gh - 1, y / step) * gw;
-    const Eigen::Vector3f* row_points = points + static_cast<size_t>(y) * w;
-    for (int gx = 0; gx < gw; ++gx) {
-      const int cell = row_cell + gx;
-      const int s = cell_support[cell];
-      if (s < 0) continue;
-      const size_t l = static_cast<size_t>(cell_label[cell]);
-      std::vector<int32_t>& inliers = planes[s].inlier_pixels;
-      for (int x = gx * step; x < std::min(w, (gx + 1) * step); ++x) {
-        const Eigen::Vector3f& p = row_points[x];
-        if (!OrganizedCloud::Valid(p)) continue;
-        const float thr = base * (0.5f + 0.5f * p.z() * p.z());
-        size_t c = 0;
-        while (c < l && !on_candidate(p, thr, c)) ++c;
-        if (c == l && on_candidate(p, thr, l)) inliers.push_back(static_cast<int32_t>(y * w + x));
+  const int band_rows = 8 * step;  // whole cells per band
+  const int bands = (h + band_rows - 1) / band_rows;
+  std::vector<std::vector<std::vector<int32_t>>> band_inliers(
+      bands, std::vector<std::vector<int32_t>>(planes.size()));
+  context.ParallelFor(0, bands, 1, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      std::vector<std::vector<int32_t>>& found = band_inliers[b];
+      for (int y = b * band_rows; y < std::min(h, (b + 1) * band_rows); ++y) {
+        const int row_cell = std::min(gh - 1, y / step) * gw;
+        const Eigen::Vector3f* row_points = points + static_cast<size_t>(y) * w;
+        for (int gx = 0; gx < gw; ++gx) {
+          const int cell = row_cell + gx;
+          const int s = cell_support[cell];
+          if (s < 0) continue;
+          const size_t l = static_cast<size_t>(cell_label[cell]);
+          std::vector<int32_t>& inliers = found[s];
+          for (int x = gx * step; x < std::min(w, (gx + 1) * step); ++x) {
+            const Eigen::Vector3f& p = row_points[x];
+            if (!OrganizedCloud::Valid(p)) continue;
+            const float thr = base * (0.5f + 0.5f * p.z() * p.z());
+            size_t c = 0;
+            while (c < l && !on_candidate(p, thr, c)) ++c;
+            if (c == l && on_candidate(p, thr, l)) {
+              inliers.push_back(static_cast<int32_t>(y * w + x));
+            }
+          }
+        }
       }
+    }
+  });
+  for (size_t s = 0; s < planes.size(); ++s) {
+    planes[s].inlier_pixels.reserve(support_cells[s] * static_cast<size_t>(step) * step);
+    for (const auto& found : band_inliers) {
+      planes[s].inlier_pixels.insert(planes[s].inlier_pixels.end(), found[s].begin(),
+                                     found[s].end());
     }
   }
   // Undersides are raised to their boards' tops. They are no objects' tops (below them the

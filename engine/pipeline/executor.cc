@@ -128,8 +128,10 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
         const std::stop_token token = state->stops[i]->get_token();
         const Clock::time_point frame_deadline = options.frame_deadline;
         const auto step_timeout = options.step_timeout;
-        pool_.Submit([this, state, i, token, frame_deadline, step_timeout, &options, &steps, &cas,
-                      &report]() {
+        // Sequential means one core: no annotator shares its loops with the other worker.
+        ThreadPool* const pool = options.parallel ? &pool_ : nullptr;
+        pool_.Submit([this, state, i, token, frame_deadline, step_timeout, pool, &options, &steps,
+                      &cas, &report]() {
           // An annotator's budget starts when it starts, not when it was queued for a worker.
           const Clock::time_point start = Clock::now();
           Clock::time_point deadline = frame_deadline;
@@ -139,7 +141,7 @@ FrameReport Executor::Run(const Pipeline& pipeline, Cas& cas, const ExecutionOpt
             state->running_deadline[i] = deadline;
           }
           state->cv.notify_all();  // the watcher wakes up for the new deadline
-          Status status = RunOne(steps[i], cas, RunContext{deadline, token});
+          Status status = RunOne(steps[i], cas, RunContext{deadline, token, pool});
           const double ms = MsSince(start);
           std::lock_guard worker_lock(state->mu);
           StepReport& done = report.steps[i];

@@ -39,7 +39,8 @@ struct ExecutionOptions {
       std::chrono::steady_clock::time_point::max();
   /// Budget of each annotator; past it the annotator is told to stop. Default: 0, no budget.
   std::chrono::milliseconds step_timeout{0};
-  /// Run independent annotators at the same time. Default: true.
+  /// Run independent annotators at the same time, and let an annotator share its loops with an
+  /// idle worker (RunContext::ParallelFor). Default: true.
   bool parallel = true;
   /// Stops the frame from outside (daemon shutdown): running steps are told to stop.
   std::stop_token stop;

@@ -1,7 +1,7 @@
 // The default continuous pipeline (config/pipelines/continuous.yaml) from Frame to annotated Cas
 // against the textbook PCL table-top pipeline, over the 45 mOSD learn frames (VGA, full
-// resolution), in the same run. Each iteration processes the next frame; after the run the median
-// time per frame of each and their ratio are printed.
+// resolution), in the same run. Each iteration runs both on the next frame; after the run the
+// median time per frame of each, their ratio and the median of the per-frame ratios are printed.
 //
 //   continuous_pipeline_bench --benchmark_min_time=3
 //   SHERLOCK_BENCH_SEQUENTIAL=1 continuous_pipeline_bench   (annotators one at a time)
@@ -49,7 +49,11 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void BM_ContinuousPipeline(benchmark::State& state) {
+// Both pipelines on each frame, one after the other, their order swapped from frame to frame:
+// on a shared machine the speed drifts over seconds, and two benchmarks run one after the other
+// (2 s each) saw different machines, their ratio off by up to 40% between runs. Paired on the
+// same frame within a few milliseconds, the two see the same machine.
+void BM_ContinuousAgainstTextbook(benchmark::State& state) {
   auto spec =
       LoadPipelineSpec(std::string(SHERLOCK_SOURCE_DIR) + "/config/pipelines/continuous.yaml");
   if (!spec.ok()) return state.SkipWithError(spec.status().ToString().c_str());
@@ -58,36 +62,41 @@ void BM_ContinuousPipeline(benchmark::State& state) {
   Executor executor;
   ExecutionOptions options;
   options.parallel = std::getenv("SHERLOCK_BENCH_SEQUENTIAL") == nullptr;
-  size_t next = 0, hypotheses = 0;
-  auto& times = PerFrameMs()["continuous"];
+  size_t next = 0, hypotheses = 0, clusters = 0;
+  auto& ours = PerFrameMs()["continuous"];
+  auto& textbook = PerFrameMs()["textbook"];
+  auto& ratios = PerFrameMs()["ratio"];
+  auto ms_since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+  };
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    Cas cas(Frames()[next++ % Frames().size()]);
-    const FrameReport report = executor.Run(*pipeline, cas, options);
-    benchmark::DoNotOptimize(cas.hypotheses().data());
-    times.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
-    if (!report.ok()) return state.SkipWithError(report.FirstError().ToString().c_str());
-    for (const StepReport& step : report.steps)
-      PerFrameMs()["  " + step.annotator].push_back(step.duration_ms);
-    hypotheses += cas.hypotheses().size();
+    const std::shared_ptr<const Frame>& frame = Frames()[next % Frames().size()];
+    double ours_ms = 0.0, textbook_ms = 0.0;
+    for (int turn = 0; turn < 2; ++turn) {
+      const auto start = std::chrono::steady_clock::now();
+      if ((turn + next) % 2 == 0) {
+        Cas cas(frame);
+        const FrameReport report = executor.Run(*pipeline, cas, options);
+        benchmark::DoNotOptimize(cas.hypotheses().data());
+        ours_ms = ms_since(start);
+        if (!report.ok()) return state.SkipWithError(report.FirstError().ToString().c_str());
+        for (const StepReport& step : report.steps)
+          PerFrameMs()["  " + step.annotator].push_back(step.duration_ms);
+        hypotheses += cas.hypotheses().size();
+      } else {
+        const auto result = bench::RunTextbookPclPipeline(*frame);
+        benchmark::DoNotOptimize(result.data());
+        textbook_ms = ms_since(start);
+        clusters += result.size();
+      }
+    }
+    ours.push_back(ours_ms);
+    textbook.push_back(textbook_ms);
+    ratios.push_back(textbook_ms / ours_ms);
+    ++next;
   }
   state.counters["hyps/frame"] = static_cast<double>(hypotheses) / static_cast<double>(next);
-}
-
-void BM_TextbookPclPipeline(benchmark::State& state) {
-  size_t next = 0, clusters = 0;
-  auto& times = PerFrameMs()["textbook"];
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto result = bench::RunTextbookPclPipeline(*Frames()[next++ % Frames().size()]);
-    benchmark::DoNotOptimize(result.data());
-    times.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
-    clusters += result.size();
-  }
   state.counters["clusters/frame"] = static_cast<double>(clusters) / static_cast<double>(next);
 }
 
@@ -193,7 +202,7 @@ void Register(const char* name, void (*run)(benchmark::State&)) {
   if (FixedIterations() > 0) {
     b->Iterations(FixedIterations());
   } else {
-    b->MinTime(2.0);
+    b->MinTime(4.0);
   }
 }
 
@@ -213,8 +222,7 @@ int main(int argc, char** argv) {
     Frames().push_back(std::make_shared<const Frame>(std::move(frame).value()));
   }
   if (std::getenv("SHERLOCK_BENCH_DIGEST") != nullptr) return PrintDigests();
-  Register("BM_ContinuousPipeline", BM_ContinuousPipeline);
-  Register("BM_TextbookPclPipeline", BM_TextbookPclPipeline);
+  Register("BM_ContinuousAgainstTextbook", BM_ContinuousAgainstTextbook);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
@@ -227,7 +235,7 @@ int main(int argc, char** argv) {
   const double textbook = Median(PerFrameMs()["textbook"]);
   std::printf(
       "\nmedian per mOSD frame: continuous %.2f ms, textbook PCL %.2f ms, "
-      "textbook / continuous = %.2fx\n",
-      ours, textbook, ours > 0 ? textbook / ours : 0.0);
+      "textbook / continuous = %.2fx (median of the per-frame ratios %.2fx)\n",
+      ours, textbook, ours > 0 ? textbook / ours : 0.0, Median(PerFrameMs()["ratio"]));
   return 0;
 }
