@@ -15,3 +15,11 @@ target_compile_definitions(sherlock_annotators PRIVATE
 # GCC 12 reports a false -Warray-bounds inside Eigen's umeyama (an SSE load of a 3-float mean),
 # which PCL's ICP instantiates; the code is Eigen's, not ours.
 set_source_files_properties(experts/model_alignment.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+# The per-pixel loops of the continuous pipeline at -O3 (loop unswitching, more inlining): 3.4%
+# fewer instructions per mOSD frame than at -O2 (callgrind, 8 frames), output bit-identical (no
+# fast-math, and no FMA without -march). The rest stays at the build type's level, for compile
+# time; so do the sanitizer builds (Debug).
+set_source_files_properties(preprocessing/organized_normals.cc segmentation/support_planes.cc
+                            segmentation/organized_clusters.cc segmentation/occlusion_merge.cc
+                            common/convex_polygon.cc annotation/color_annotator.cc
+                            PROPERTIES COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -451,33 +451,46 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
     });
     for (const auto& band : band_pending) pending.insert(pending.end(), band.begin(), band.end());
   }
-  // 3. Connected components of the candidates off the creases.
+  // 3. Connected components of the candidates off the creases. Bands of rows are joined on both
+  // cores, each within itself (its joins touch only its own pixels' entries), then each band to
+  // the next along their border. Roots come out the same in any order of joins: the first pixel
+  // of the component (union by index).
   UnionFind components(static_cast<int>(span));
   const int offset = static_cast<int>(first_candidate);
-  for (int y = y_first; y <= y_last; ++y) {
+  auto join_row = [&](int y, bool right, bool down) {
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       if (support[i] < 0 || crease[i - first_candidate]) continue;
-      if (x + 1 < w && support[i + 1] == support[i] && !crease[i + 1 - first_candidate] &&
+      if (right && x + 1 < w && support[i + 1] == support[i] && !crease[i + 1 - first_candidate] &&
           continuous(i, i + 1, 1.f)) {
         components.Join(static_cast<int>(i) - offset, static_cast<int>(i + 1) - offset);
       }
-      if (y + 1 < h && support[i + w] == support[i] && !crease[i + w - first_candidate] &&
+      if (down && y + 1 < h && support[i + w] == support[i] && !crease[i + w - first_candidate] &&
           continuous(i, i + w, 1.f)) {
         components.Join(static_cast<int>(i) - offset, static_cast<int>(i + w) - offset);
       }
     }
-  }
+  };
+  context.ParallelFor(y_first, y_last + 1, kBand, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) join_row(y, true, y + 1 < y1);
+  });
+  for (int y = y_first + kBand - 1; y <= y_last; y += kBand) join_row(y, false, true);
+  if (y_last >= y_first && (y_last - y_first + 1) % kBand != 0) join_row(y_last, false, true);
   // label[i - first_candidate]: the root (first pixel) of pixel i's component, -1 for none.
   std::vector<int32_t> label(span, -1);
   auto label_at = [&](size_t i) -> int32_t {
     return i >= first_candidate && i <= last_candidate ? label[i - first_candidate] : -1;
   };
-  for (size_t i = first_candidate; i <= last_candidate; ++i) {
-    if (support[i] >= 0 && !crease[i - first_candidate]) {
-      label[i - first_candidate] = components.Find(static_cast<int>(i) - offset) + offset;
+  // Root() only reads, so the bands look up their roots at the same time.
+  context.ParallelFor(y_first, y_last + 1, kBand, [&](int y0, int y1) {
+    const size_t from = std::max(first_candidate, static_cast<size_t>(y0) * w);
+    const size_t to = std::min(last_candidate + 1, static_cast<size_t>(y1) * w);
+    for (size_t i = from; i < to; ++i) {
+      if (support[i] >= 0 && !crease[i - first_candidate]) {
+        label[i - first_candidate] = components.Root(static_cast<int>(i) - offset) + offset;
+      }
     }
-  }
+  });
   // 4. Crease pixels join a continuous neighbouring component, growing inwards from both sides.
   for (int pass = 0; pass <= k + 1 && !pending.empty(); ++pass) {
     std::vector<std::pair<size_t, int32_t>> assigned;
