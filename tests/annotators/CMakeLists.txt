@@ -11,6 +11,8 @@ sherlock_test(organized_clusters_test SOURCES segmentation/organized_clusters_te
               LIBS sherlock::annotators)
 sherlock_test(continuous_pipeline_test SOURCES pipeline/continuous_pipeline_test.cc
               LIBS sherlock::annotators)
+# Also in the TSan stage (scripts/test): the race check of the annotators' shared loops.
+sherlock_test(parallel_loops_test SOURCES pipeline/parallel_loops_test.cc LIBS sherlock::annotators)
 sherlock_test(synthetic_scenes_test SOURCES pipeline/synthetic_scenes_test.cc
               LIBS sherlock::annotators)
 sherlock_test(synthetic_evaluation_test SOURCES evaluation/synthetic_evaluation_test.cc
