@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -83,52 +84,58 @@ std::vector<std::shared_ptr<const Frame>> Frames() {
   return frames;
 }
 
-TEST(ParallelLoops, AFrameComesOutAsOnOneThread) {
-  auto pipeline = testing::ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  const auto frames = Frames();
-  ASSERT_EQ(frames.size(), 4u);
-  Executor executor;
-  ExecutionOptions one_thread;
-  one_thread.parallel = false;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    Cas sequential(frames[f]), parallel(frames[f]);
-    ASSERT_TRUE(executor.Run(*pipeline, sequential, one_thread).ok());
-    ASSERT_TRUE(executor.Run(*pipeline, parallel).ok());
-    EXPECT_FALSE(sequential.hypotheses().empty()) << "frame " << f;
-    EXPECT_TRUE(Dump(sequential) == Dump(parallel)) << "frame " << f;
+class ParallelLoops : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto pipeline = testing::ContinuousPipeline();
+    ASSERT_TRUE(pipeline.ok()) << pipeline.status();
+    pipeline_.emplace(std::move(pipeline).value());
+    frames_ = Frames();
+    ASSERT_EQ(frames_.size(), 4u);
+  }
+  // The frame run with its steps one at a time and no shared loops.
+  std::string OnOneThread(const std::shared_ptr<const Frame>& frame) {
+    ExecutionOptions one_thread;
+    one_thread.parallel = false;
+    Cas cas(frame);
+    EXPECT_TRUE(executor_.Run(*pipeline_, cas, one_thread).ok());
+    EXPECT_FALSE(cas.hypotheses().empty());
+    return Dump(cas);
+  }
+
+  std::optional<Pipeline> pipeline_;
+  std::vector<std::shared_ptr<const Frame>> frames_;
+  Executor executor_;  // two workers, as the daemon's loop has
+};
+
+TEST_F(ParallelLoops, AFrameComesOutAsOnOneThread) {
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    Cas parallel(frames_[f]);
+    ASSERT_TRUE(executor_.Run(*pipeline_, parallel).ok());
+    EXPECT_TRUE(OnOneThread(frames_[f]) == Dump(parallel)) << "frame " << f;
   }
 }
 
 // Three threads (the loop and two query workers) run frames on one two-worker executor at once:
 // each frame's loops compete for the same workers, and every result is the one-thread result.
-TEST(ParallelLoops, FramesRunAtOnceOnOneExecutorDoNotMix) {
-  auto pipeline = testing::ContinuousPipeline();
-  ASSERT_TRUE(pipeline.ok()) << pipeline.status();
-  const auto frames = Frames();
-  ASSERT_EQ(frames.size(), 4u);
-  Executor executor;
-  ExecutionOptions one_thread;
-  one_thread.parallel = false;
+TEST_F(ParallelLoops, FramesRunAtOnceOnOneExecutorDoNotMix) {
   std::vector<std::string> expected;
-  for (const auto& frame : frames) {
-    Cas cas(frame);
-    ASSERT_TRUE(executor.Run(*pipeline, cas, one_thread).ok());
-    expected.push_back(Dump(cas));
-  }
+  for (const auto& frame : frames_) expected.push_back(OnOneThread(frame));
   std::vector<std::thread> threads;
   std::vector<int> same(3, 0);
   for (int t = 0; t < 3; ++t) {
     threads.emplace_back([&, t] {
-      for (size_t k = 0; k < frames.size(); ++k) {
-        const size_t f = (k + t) % frames.size();
-        Cas cas(frames[f]);
-        if (executor.Run(*pipeline, cas).ok() && Dump(cas) == expected[f]) ++same[t];
+      for (size_t k = 0; k < frames_.size(); ++k) {
+        const size_t f = (k + t) % frames_.size();
+        Cas cas(frames_[f]);
+        if (executor_.Run(*pipeline_, cas).ok() && Dump(cas) == expected[f]) ++same[t];
       }
     });
   }
   for (auto& thread : threads) thread.join();
-  for (int t = 0; t < 3; ++t) EXPECT_EQ(same[t], static_cast<int>(frames.size())) << "thread " << t;
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_EQ(same[t], static_cast<int>(frames_.size())) << "thread " << t;
+  }
 }
 
 }  // namespace
