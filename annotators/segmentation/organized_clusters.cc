@@ -474,8 +474,8 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   context.ParallelFor(y_first, y_last + 1, kBand, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) join_row(y, true, y + 1 < y1);
   });
-  for (int y = y_first + kBand - 1; y <= y_last; y += kBand) join_row(y, false, true);
-  if (y_last >= y_first && (y_last - y_first + 1) % kBand != 0) join_row(y_last, false, true);
+  // Each band's last row to the first of the next (below y_last no pixel is a candidate).
+  for (int y = y_first + kBand - 1; y < y_last; y += kBand) join_row(y, false, true);
   // label[i - first_candidate]: the root (first pixel) of pixel i's component, -1 for none.
   std::vector<int32_t> label(span, -1);
   auto label_at = [&](size_t i) -> int32_t {
@@ -534,12 +534,9 @@ Status OrganizedClustersAnnotator::Process(Cas& cas, const RunContext& context) 
   }
   const auto rgb = cas.View<RgbImage>(kRgbView);
   // Parts apart, on both cores (see step 1).
-  auto each_part = [&](const auto& body) {
-    context.ParallelFor(0, static_cast<int>(parts.size()), 1, [&](int p0, int p1) {
-      for (int p = p0; p < p1; ++p) body(parts[p]);
-    });
-  };
-  each_part([&](ClusterPart& part) { ComputePartStats(*cloud, rgb.get(), planes->planes, part); });
+  context.ParallelFor(0, static_cast<int>(parts.size()), 1, [&](int p0, int p1) {
+    for (int p = p0; p < p1; ++p) ComputePartStats(*cloud, rgb.get(), planes->planes, parts[p]);
+  });
   if (merge_creases_) {
     std::vector<int32_t> part_of_pixel(n, -1);
     for (size_t p = 0; p < parts.size(); ++p) {

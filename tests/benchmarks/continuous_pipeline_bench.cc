@@ -3,7 +3,7 @@
 // resolution), in the same run. Each iteration runs both on the next frame; after the run the
 // median time per frame of each, their ratio and the median of the per-frame ratios are printed.
 //
-//   continuous_pipeline_bench --benchmark_min_time=3
+//   continuous_pipeline_bench   (4 s of frame pairs; the benchmark sets its own minimum time)
 //   SHERLOCK_BENCH_SEQUENTIAL=1 continuous_pipeline_bench   (annotators one at a time)
 //   SHERLOCK_BENCH_ITERATIONS=5 valgrind --tool=callgrind continuous_pipeline_bench
 //     (that many frames and iterations of each pipeline instead of a minimum time: instruction
