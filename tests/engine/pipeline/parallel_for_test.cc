@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <future>
-#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -34,27 +33,24 @@ TEST(ParallelFor, CoversEveryIndexOnce) {
   EXPECT_EQ(calls, 0);
 }
 
-// An idle worker takes chunks: the first chunk waits until a second thread has run one.
+// An idle worker takes chunks. A chunk on the calling thread waits (10 s at most) until a worker
+// has run one, so the caller cannot finish the loop alone before a worker starts; a worker may
+// as well take every chunk itself.
 TEST(ParallelFor, IdleWorkersShareTheLoop) {
   ThreadPool pool(2);
-  std::mutex mu;
-  std::set<std::thread::id> threads;
-  std::atomic<bool> other_arrived{false};
+  std::atomic<bool> worker_ran{false};
   const auto caller = std::this_thread::get_id();
-  ParallelFor(&pool, 0, 16, 1, [&](int from, int) {
-    {
-      std::lock_guard lock(mu);
-      threads.insert(std::this_thread::get_id());
+  ParallelFor(&pool, 0, 16, 1, [&](int, int) {
+    if (std::this_thread::get_id() != caller) {
+      worker_ran = true;
+      return;
     }
-    if (std::this_thread::get_id() != caller) other_arrived = true;
-    if (from == 0) {
-      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-      while (!other_arrived && std::chrono::steady_clock::now() < give_up) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!worker_ran && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
-  EXPECT_GE(threads.size(), 2u);
+  EXPECT_TRUE(worker_ran);
 }
 
 // Called from the pool's only worker, the loop's helper task waits behind it: the caller runs
